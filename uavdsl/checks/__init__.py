@@ -1,0 +1,1 @@
+"""Stage 2: AST -> checked Mission; semantic errors (E...) and lint warnings (W...)."""

@@ -1,0 +1,1 @@
+"""Stage 3: checked Mission -> ASP instance facts and domain modules."""

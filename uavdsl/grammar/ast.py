@@ -1,0 +1,201 @@
+"""The abstract syntax tree of a mission file: frozen dataclasses, each with a span.
+
+The AST is what the user wrote, nothing resolved: names are still names,
+places are still either names or coordinates, and ``include`` statements are
+kept (the loader records which file each statement came from in its span).
+Resolution and checks happen in :mod:`uavdsl.checks`, which turns a list of
+statements into a :class:`uavdsl.model.Mission`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from uavdsl.diagnostics import Span
+
+__all__ = [
+    "Name",
+    "Number",
+    "Coord",
+    "Place",
+    "MissionDecl",
+    "RangeDecl",
+    "HorizonDecl",
+    "ObjectDecl",
+    "LatticeDecl",
+    "UavDecl",
+    "LinkDecl",
+    "NoflyDecl",
+    "IncludeDecl",
+    "OptimizeDecl",
+    "EventDecl",
+    "Statement",
+    "MissionFile",
+    "OBJECT_KINDS",
+    "EVENT_KINDS",
+    "RANGE_KINDS",
+    "OBJECTIVES",
+]
+
+
+@dataclass(frozen=True)
+class Name:
+    """A reference to (or the declaration of) a named object."""
+
+    value: str
+    span: Span
+
+
+@dataclass(frozen=True)
+class Number:
+    """An integer literal with its position, so limit checks can point at it."""
+
+    value: int
+    span: Span
+
+
+@dataclass(frozen=True)
+class Coord:
+    """A coordinate place ``(X, Y)`` in grid units."""
+
+    x: Number
+    y: Number
+    span: Span
+
+    @property
+    def point(self) -> tuple[int, int]:
+        return (self.x.value, self.y.value)
+
+
+Place = Name | Coord
+"""A place is the name of a declared object or a coordinate (spec section 1)."""
+
+OBJECT_KINDS = ("base", "relay", "target", "waypoint")
+RANGE_KINDS = ("radio", "move", "sensing")
+EVENT_KINDS = ("fail", "repair", "abort", "lose", "divert", "block", "unblock")
+OBJECTIVES = ("length", "staleness")
+
+
+@dataclass(frozen=True)
+class MissionDecl:
+    """``mission NAME`` with the optional description string on the next line."""
+
+    name: Name
+    description: str | None
+    span: Span
+
+
+@dataclass(frozen=True)
+class RangeDecl:
+    """``radio range N``, ``move range N`` or ``sensing range N``."""
+
+    kind: Literal["radio", "move", "sensing"]
+    value: Number
+    span: Span
+
+
+@dataclass(frozen=True)
+class HorizonDecl:
+    value: Number
+    span: Span
+
+
+@dataclass(frozen=True)
+class ObjectDecl:
+    """``base|relay|target|waypoint NAME at PLACE``."""
+
+    kind: Literal["base", "relay", "target", "waypoint"]
+    name: Name
+    at: Place
+    span: Span
+
+
+@dataclass(frozen=True)
+class LatticeDecl:
+    """``waypoints from (X0, Y0) to (X1, Y1) step S``: inclusive bounds."""
+
+    start: Coord
+    end: Coord
+    step: Number
+    span: Span
+
+
+@dataclass(frozen=True)
+class UavDecl:
+    name: Name
+    at: Place
+    span: Span
+
+
+@dataclass(frozen=True)
+class LinkDecl:
+    """``link A -- B``: an extra neighbour pair, both directions."""
+
+    a: Place
+    b: Place
+    span: Span
+
+
+@dataclass(frozen=True)
+class NoflyDecl:
+    """``nofly A -- B``: removes a neighbour pair, both directions."""
+
+    a: Place
+    b: Place
+    span: Span
+
+
+@dataclass(frozen=True)
+class IncludeDecl:
+    """``include "PATH"``: the path as written, relative to the including file."""
+
+    path: str
+    span: Span
+
+
+@dataclass(frozen=True)
+class OptimizeDecl:
+    """``optimize length, staleness`` (objectives in priority order)."""
+
+    objectives: tuple[Name, ...]
+    span: Span
+
+
+@dataclass(frozen=True)
+class EventDecl:
+    """``at step N: KIND ...`` -- a ground-truth event for simulation.
+
+    ``subjects`` are the named nodes or UAVs (``fail``, ``repair``, ``abort``,
+    ``lose``, and the UAV of ``divert``). ``places`` holds the destination of
+    ``divert`` or the two ends of ``block`` / ``unblock``.
+    """
+
+    step: Number
+    kind: Literal["fail", "repair", "abort", "lose", "divert", "block", "unblock"]
+    subjects: tuple[Name, ...]
+    places: tuple[Place, ...]
+    span: Span
+
+
+Statement = (
+    MissionDecl
+    | RangeDecl
+    | HorizonDecl
+    | ObjectDecl
+    | LatticeDecl
+    | UavDecl
+    | LinkDecl
+    | NoflyDecl
+    | IncludeDecl
+    | OptimizeDecl
+    | EventDecl
+)
+
+
+@dataclass(frozen=True)
+class MissionFile:
+    """One parsed file: its statements in source order (includes not expanded)."""
+
+    path: str
+    statements: tuple[Statement, ...]

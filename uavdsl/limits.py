@@ -1,0 +1,39 @@
+"""Documented limits on what a mission file may ask for.
+
+Every limit is checked before memory is spent on it (a lattice of 10^16
+waypoints is rejected from its bounds, not by building it). The values are
+listed in ``docs/language.md``; raising one is a deliberate product decision.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "MAX_FILE_BYTES",
+    "MAX_INCLUDE_DEPTH",
+    "MAX_INCLUDED_FILES",
+    "MAX_NAME_LENGTH",
+    "MAX_ABS_COORDINATE",
+    "MAX_RANGE",
+    "MAX_HORIZON",
+    "MAX_LOCATIONS",
+    "MAX_UAVS",
+    "MAX_STATEMENTS",
+    "MAX_INT_DIGITS",
+]
+
+MAX_FILE_BYTES = 8 * 1024 * 1024
+"""Largest mission file read; bigger files are refused unread."""
+
+MAX_INCLUDE_DEPTH = 16
+MAX_INCLUDED_FILES = 256
+
+MAX_NAME_LENGTH = 64
+MAX_ABS_COORDINATE = 1_000_000
+MAX_RANGE = 1_000_000
+MAX_HORIZON = 1_000
+MAX_LOCATIONS = 200_000
+MAX_UAVS = 64
+MAX_STATEMENTS = 500_000
+
+MAX_INT_DIGITS = 12
+"""Integer literals longer than this are refused by the parser before conversion."""

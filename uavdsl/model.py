@@ -1,0 +1,138 @@
+"""The checked mission: plain, resolved data that every later stage consumes.
+
+:func:`uavdsl.checks.check_mission` builds a :class:`Mission` from the AST
+only when there are no errors, so code downstream may assume everything here
+is consistent: names are unique and resolved, every place is a location,
+numbers are within :mod:`uavdsl.limits`.
+
+Locations are identified by their coordinates (spec section 2): two objects
+declared at the same coordinates stand at the same location.
+"""
+
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Literal
+
+from uavdsl.diagnostics import Span
+
+__all__ = ["Point", "Event", "Mission", "neighbour_map", "squared_distance"]
+
+Point = tuple[int, int]
+
+EventKind = Literal["fail", "repair", "abort", "lose", "divert", "block", "unblock"]
+
+
+def squared_distance(a: Point, b: Point) -> int:
+    """Squared Euclidean distance; ranges are compared squared, as in the paper."""
+    dx, dy = a[0] - b[0], a[1] - b[1]
+    return dx * dx + dy * dy
+
+
+@dataclass(frozen=True)
+class Event:
+    """A resolved ground-truth event: its effect holds from ``step`` on (spec section 5).
+
+    ``subjects`` are object names (radio nodes for fail/repair, UAVs for
+    abort/lose/divert). ``place`` is the destination of ``divert``; ``pair``
+    the two locations of ``block`` / ``unblock``, ordered (smaller first).
+    """
+
+    step: int
+    kind: EventKind
+    subjects: tuple[str, ...] = ()
+    place: Point | None = None
+    pair: tuple[Point, Point] | None = None
+    span: Span | None = field(default=None, compare=False)
+
+
+def neighbour_map(
+    locations: tuple[Point, ...],
+    move_range: int,
+    links: frozenset[tuple[Point, Point]] = frozenset(),
+    nofly: frozenset[tuple[Point, Point]] = frozenset(),
+) -> dict[Point, tuple[Point, ...]]:
+    """Neighbours of every location (spec section 3, Motion).
+
+    Distinct locations within the move range, plus ``link`` pairs, minus
+    ``nofly`` pairs. A grid of cells one move range wide keeps this linear in
+    the number of locations for the lattices users write.
+    """
+    r2 = move_range * move_range
+    cell = max(move_range, 1)
+    grid: dict[Point, list[Point]] = defaultdict(list)
+    for p in locations:
+        grid[(p[0] // cell, p[1] // cell)].append(p)
+    result: dict[Point, set[Point]] = {p: set() for p in locations}
+    for p in locations:
+        cx, cy = p[0] // cell, p[1] // cell
+        for gx in (cx - 1, cx, cx + 1):
+            for gy in (cy - 1, cy, cy + 1):
+                for q in grid.get((gx, gy), ()):
+                    if q != p and squared_distance(p, q) <= r2:
+                        result[p].add(q)
+    for a, b in links:
+        result[a].add(b)
+        result[b].add(a)
+    for a, b in nofly:
+        result[a].discard(b)
+        result[b].discard(a)
+    return {p: tuple(sorted(ns)) for p, ns in result.items()}
+
+
+@dataclass(frozen=True)
+class Mission:
+    """A mission after resolution and checks; see the module docstring.
+
+    Name tuples keep declaration order (which is also output order).
+    ``position`` maps every named object, UAVs included (their start), to its
+    location. ``locations`` is sorted and unique. Pairs in ``links`` and
+    ``nofly`` are ordered (smaller point first). ``events`` are sorted by step,
+    ties kept in source order.
+    """
+
+    name: str
+    source: str
+    radio_range: int
+    move_range: int
+    sensing_range: int
+    horizon: int
+    base: str
+    relays: tuple[str, ...]
+    targets: tuple[str, ...]
+    uavs: tuple[str, ...]
+    position: Mapping[str, Point]
+    locations: tuple[Point, ...]
+    waypoints: tuple[str, ...] = ()
+    links: frozenset[tuple[Point, Point]] = frozenset()
+    nofly: frozenset[tuple[Point, Point]] = frozenset()
+    events: tuple[Event, ...] = ()
+    objectives: tuple[str, ...] = ("length", "staleness")
+    description: str | None = None
+    spans: Mapping[str, Span] = field(default_factory=dict, compare=False)
+    """Where each name was declared, for diagnostics of later stages."""
+
+    @property
+    def radio_nodes(self) -> tuple[str, ...]:
+        """The base, the relays and the UAVs (spec section 3, Radio)."""
+        return (self.base, *self.relays, *self.uavs)
+
+    @cached_property
+    def neighbours(self) -> dict[Point, tuple[Point, ...]]:
+        return neighbour_map(self.locations, self.move_range, self.links, self.nofly)
+
+    @cached_property
+    def names_at(self) -> dict[Point, tuple[str, ...]]:
+        """The named fixed objects standing at each location (UAVs excluded)."""
+        at: dict[Point, list[str]] = defaultdict(list)
+        for n in (self.base, *self.relays, *self.targets, *self.waypoints):
+            at[self.position[n]].append(n)
+        return {p: tuple(ns) for p, ns in at.items()}
+
+    def place_label(self, p: Point) -> str:
+        """A human label for a location: its first object name, else ``(x, y)``."""
+        names = self.names_at.get(p)
+        return names[0] if names else f"({p[0]}, {p[1]})"

@@ -1,0 +1,1 @@
+"""Stage 5: the simulator and the agents' observe-explain-replan loop."""

@@ -1,0 +1,1 @@
+"""Stage 4: the centralized mission planner on clingo (multi-shot, lexicographic)."""
