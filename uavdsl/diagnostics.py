@@ -10,7 +10,7 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass, field
 
-__all__ = ["Severity", "Span", "Diagnostic", "MissionError"]
+__all__ = ["Severity", "Span", "Diagnostic", "MissionError", "Rule"]
 
 
 @dataclass(frozen=True, order=True)
@@ -69,3 +69,20 @@ class MissionError(Exception):
         self.diagnostics = tuple(diagnostics)
         first = self.diagnostics[0] if self.diagnostics else None
         super().__init__(f"{first.code} {first.message}" if first else "mission error")
+
+
+@dataclass(frozen=True)
+class Rule:
+    """A catalogue entry for one diagnostic code: the source of the docs and of SARIF rules.
+
+    Each stage module (``uavdsl.grammar.codes``, ``uavdsl.checks.codes``, ...) exposes
+    ``RULES: tuple[Rule, ...]``; ``bad`` and ``good`` are small missions (or fragments)
+    that trigger the rule and its corrected form.
+    """
+
+    code: str
+    name: str
+    summary: str
+    bad: str
+    good: str
+    explanation: str = ""

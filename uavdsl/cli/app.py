@@ -39,3 +39,5 @@ def main() -> None:
 
 # Sub-commands register themselves on `app` when imported: one line per module,
 # each module owned by one capability (lint/validate, compile/plan/check, simulate, render).
+import uavdsl.cli.check  # noqa: E402,F401  (uavdsl check)
+import uavdsl.cli.lint  # noqa: E402,F401  (uavdsl validate, uavdsl lint)

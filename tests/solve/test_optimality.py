@@ -1,0 +1,152 @@
+"""The ASP planner is optimal: it matches the exhaustive search on tiny missions.
+
+Every mission, strategy and objective order is compared with
+``tests.support.exhaustive.best_metrics``, and every plan is re-checked by the
+world model (``uavdsl.world.check_plan``): legal moves, and metrics that the
+plain-Python model recomputes exactly under the plan's strategy.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from tests.support.exhaustive import best_metrics
+from tests.support.missions import line_mission, tiny_mission
+from uavdsl.compile import STRATEGIES
+from uavdsl.model import Mission
+from uavdsl.plan import Plan
+from uavdsl.solve import NoPlan, plan_mission
+from uavdsl.world import check_plan
+
+ORDERS = (("length", "staleness"), ("staleness", "length"))
+
+
+def assert_checked(mission: Mission, plan: Plan) -> None:
+    """The world model accepts the plan and recomputes exactly the predicted metrics.
+
+    Only an ``aware`` plan must also succeed in the real world; the others may
+    fail there (P202), which is the point of comparing strategies.
+    """
+    check = check_plan(mission, plan)
+    allowed = set() if plan.strategy == "aware" else {"P202"}
+    assert [p for p in check.problems if p.code not in allowed] == []
+    assert check.predicted == plan.metrics
+
+
+def _missions() -> dict[str, Mission]:
+    return {
+        # a relay next to the base, a target at the end of a line: bridge or carry
+        "line_relay": line_mission(4, targets={"t1": 4}, relays={"r1": 1}, uavs=("u1", "u2")),
+        # one UAV, two targets on both sides of the base
+        "two_sides": tiny_mission(
+            targets={"t1": (2, 0), "t2": (-2, 0)},
+            uavs={"u1": "hb"},
+            locations=[(1, 0), (-1, 0)],
+            radio_range=1,
+            move_range=1,
+            horizon=8,
+        ),
+        # a small 2D grid, a relay, UAVs starting apart
+        "grid": tiny_mission(
+            targets={"t1": (2, 2), "t2": (0, 2)},
+            uavs={"u1": "hb", "u2": (2, 0)},
+            relays={"r1": (1, 0)},
+            locations=[(x, y) for x in range(3) for y in range(3) if (x, y) != (1, 1)],
+            radio_range=1,
+            move_range=1,
+            horizon=6,
+        ),
+        # staleness 0 is possible only by waiting for a bridge, which costs length
+        "wait_for_bridge": tiny_mission(
+            targets={"t1": (3, 0), "t2": (0, 2)},
+            uavs={"u1": "hb", "u2": "hb"},
+            locations=[(1, 0), (2, 0), (0, 1)],
+            radio_range=1,
+            move_range=1,
+            horizon=7,
+        ),
+        # a nofly pair and a link change the neighbour graph
+        "link_nofly": tiny_mission(
+            targets={"t1": (2, 0)},
+            uavs={"u1": "hb"},
+            locations=[(1, 0), (0, 1), (0, 2)],
+            radio_range=1,
+            move_range=1,
+            links=[((0, 2), (2, 0))],
+            nofly=[((1, 0), (2, 0))],
+            horizon=6,
+        ),
+    }
+
+
+MISSIONS = _missions()
+
+
+@pytest.mark.parametrize("order", ORDERS, ids=lambda o: o[0] + "_first")
+@pytest.mark.parametrize("strategy", STRATEGIES)
+@pytest.mark.parametrize("name", sorted(MISSIONS))
+def test_planner_matches_exhaustive_optimum(name: str, strategy: str, order: tuple) -> None:
+    mission = replace(MISSIONS[name], objectives=order)
+    expected = best_metrics(mission, model=strategy, objectives=order)
+    assert expected is not None, "the test missions are all solvable"
+    result = plan_mission(mission, strategy)
+    metrics = result.plan.metrics
+    value = (metrics.length, metrics.staleness)
+    if order[0] == "staleness":
+        value = value[::-1]
+    assert value == expected
+    assert result.plan.optimal
+    assert_checked(mission, result.plan)
+
+
+def test_objective_order_matters_on_the_bridge_mission() -> None:
+    # Guards the test set itself: one mission where the two orders disagree.
+    mission = MISSIONS["wait_for_bridge"]
+    by_length = best_metrics(mission, model="aware", objectives=ORDERS[0])
+    by_staleness = best_metrics(mission, model="aware", objectives=ORDERS[1])
+    assert by_length is not None and by_staleness is not None
+    assert by_length != by_staleness[::-1]
+
+
+@st.composite
+def _random_missions(draw: st.DrawFn) -> Mission:
+    """Tiny random missions on a 3x3 grid: the shapes nobody thought of."""
+    cells = [(x, y) for x in range(3) for y in range(3) if (x, y) != (0, 0)]
+    chosen = draw(st.lists(st.sampled_from(cells), min_size=2, max_size=5, unique=True))
+    n_targets = draw(st.integers(1, min(2, len(chosen) - 1)))
+    targets = {f"t{i}": p for i, p in enumerate(chosen[:n_targets])}
+    rest = chosen[n_targets:]
+    relays = {"r1": rest[0]} if draw(st.booleans()) else {}
+    n_uavs = draw(st.integers(1, 2))
+    starts = [(0, 0), *rest]
+    uavs = {f"u{i}": draw(st.sampled_from(starts)) for i in range(n_uavs)}
+    return tiny_mission(
+        targets=targets,
+        uavs=uavs,
+        relays=relays,
+        locations=chosen,
+        radio_range=draw(st.integers(1, 2)),
+        move_range=draw(st.integers(1, 2)),
+        horizon=5,
+        objectives=draw(st.sampled_from(ORDERS)),
+    )
+
+
+@settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(_random_missions(), st.sampled_from(STRATEGIES))
+def test_planner_matches_exhaustive_on_random_tiny_missions(mission: Mission, strategy: str) -> None:
+    expected = best_metrics(mission, model=strategy)
+    if expected is None:
+        with pytest.raises(NoPlan, match="no plan reaches the goal within horizon 5"):
+            plan_mission(mission, strategy)
+        return
+    result = plan_mission(mission, strategy)
+    metrics = result.plan.metrics
+    value = (metrics.length, metrics.staleness)
+    assert (value if mission.objectives[0] == "length" else value[::-1]) == expected
+    assert result.plan.optimal
+    assert_checked(mission, result.plan)

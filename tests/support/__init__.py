@@ -1,0 +1,1 @@
+"""Helpers shared by the test suites of every stage (small missions, a reference planner)."""

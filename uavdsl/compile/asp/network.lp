@@ -1,0 +1,77 @@
+% network.lp -- radio links and contact (spec section 3, Radio).
+%
+% Fluents  h(down(N),S): radio node N is down at S (inertial).
+%          h(in_contact(N,M),S): N and M are connected by a chain of links at S
+%          (defined fluent, closed world: -h(in_contact(N,M),S) otherwise).
+% Actions  o(break(N),S) / o(repair(N),S): exogenous; N is down / up from
+%          S+1. The planner never generates them; the agents' diagnosis does.
+% Instance facts used: node/1 (pictures.lp), uav/1, in_range/2, component/1,
+%   member/2, covers/2, node_covers/2, fixed_link/2.
+%
+% Speed-up over the paper's rules (same contact relation, see docs/asp.md):
+% the base and the relays never move, so the compiler precomputes the
+% connected components of their links once (component/1, member/2: a component
+% is named by its first member) and, per location, which components and which
+% fixed nodes are within radio range of it (covers/2, node_covers/2). While all
+% members of a component are up, the whole component is ONE vertex ("unit") of
+% the contact graph; only a component with a member down falls back to its
+% individual up members and their static links (fixed_link/2). The closure is
+% then computed over the few units (UAVs + components) instead of over all
+% pairs of radio nodes. In the planner no node is ever down, so the fallback
+% rules are never instantiated.
+
+#program base.
+
+% The initial state: nodes observed down at step 0 (agents' histories, the
+% paper's obs/3); nodes are up otherwise. The planner has no observations.
+#defined obs/3.
+h(down(N),0) :- obs(down(N),true,0), node(N).
+
+#program step(t).
+
+% Breaking a radio: down from the next step on.
+h(down(N),t) :- o(break(N),t-1), node(N).
+% Repairing a radio (exogenous, the spec's "repair" event): up from the next step on.
+-h(down(N),t) :- o(repair(N),t-1), node(N).
+% Inertia of down.
+h(down(N),t) :- h(down(N),t-1), not -h(down(N),t).
+
+#program check(t).
+
+% A component is broken at S when one of its members is down.
+broken(C,t) :- member(N,C), h(down(N),t).
+
+% unit(X,S): a vertex of the contact graph at S -- an intact component,
+% an up member of a broken component, or an up UAV.
+unit(C,t) :- component(C), not broken(C,t).
+unit(N,t) :- member(N,C), broken(C,t), not h(down(N),t).
+unit(U,t) :- uav(U), not h(down(U),t).
+
+% unit_of(N,X,S): up node N is represented by unit X at S.
+unit_of(N,C,t) :- member(N,C), component(C), not broken(C,t).
+unit_of(N,N,t) :- member(N,C), broken(C,t), not h(down(N),t).
+unit_of(U,U,t) :- uav(U), unit(U,t).
+
+% near(U,L,S): location L is within radio range of up UAV U at S.
+near(U,L,t) :- uav(U), unit(U,t), h(at(U,M),t), in_range(M,L).
+
+% linked(X,Y,S): units X and Y are linked at S (squared distance within the
+% squared radio range, both up). Fixed-to-fixed links inside an intact
+% component are already folded into the component.
+linked(U,V,t) :- near(U,L,t), uav(V), unit(V,t), h(at(V,L),t), U < V.
+linked(U,C,t) :- uav(U), unit(U,t), h(at(U,L),t), covers(C,L), component(C), not broken(C,t).
+linked(U,N,t) :- uav(U), unit(U,t), h(at(U,L),t), node_covers(N,L),
+                 member(N,C), broken(C,t), unit(N,t).
+linked(N,M,t) :- fixed_link(N,M), member(N,C), broken(C,t), unit(N,t), unit(M,t).
+
+adjacent(X,Y,t) :- linked(X,Y,t).
+adjacent(Y,X,t) :- linked(X,Y,t).
+
+% reach(X,Y,S): the paper's recursive in_contact, over units.
+reach(X,X,t) :- unit(X,t).
+reach(X,Z,t) :- reach(X,Y,t), adjacent(Y,Z,t).
+
+% in_contact between radio nodes: their units are connected.
+h(in_contact(N,M),t) :- unit_of(N,X,t), unit_of(M,Y,t), N != M, reach(X,Y,t).
+% Closed world: nodes not shown to be in contact are not.
+-h(in_contact(N,M),t) :- node(N), node(M), N != M, not h(in_contact(N,M),t).

@@ -1,0 +1,361 @@
+"""Checked :class:`~uavdsl.model.Mission` -> ASP program (instance facts + domain modules).
+
+The compiler does in Python what is cheap there and costly in ASP: the static
+geometry. It emits, besides the objects and the neighbour graph, the location
+pairs within radio range, the connected components of the fixed relay network
+and which of them cover each location, identical UAVs (for symmetry
+breaking) and a lower bound on the mission length from shortest paths. The
+encoding that consumes these facts is explained in ``docs/asp.md``.
+
+    >>> program = compile_mission(mission, "aware")      # doctest: +SKIP
+    >>> print(program.facts)                             # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import re
+from collections import defaultdict, deque
+from collections.abc import Iterable, Iterator, Mapping, Sequence
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+from uavdsl.compile.terms import name_term, point_term
+from uavdsl.model import Mission, Point, squared_distance
+
+__all__ = [
+    "STRATEGIES",
+    "Program",
+    "compile_mission",
+    "module_path",
+    "strategy_modules",
+    "shortest_distances",
+    "pairs_within",
+]
+
+STRATEGIES = ("aware", "optimistic", "unaware")
+"""Strategy names of spec section 4, in the order ``--strategy all`` runs them."""
+
+_DOMAIN = {
+    "aware": ("motion.lp", "network.lp", "pictures.lp", "aware.lp"),
+    "optimistic": ("motion.lp", "pictures.lp", "optimistic.lp"),
+    "unaware": ("motion.lp", "pictures.lp", "unaware.lp"),
+}
+
+
+def module_path(name: str) -> Path:
+    """The file of a packaged ASP module (``uavdsl/compile/asp/NAME``)."""
+    path = Path(str(resources.files("uavdsl.compile") / "asp" / name))
+    if not path.is_file():
+        raise FileNotFoundError(f"no ASP module {name!r} in {path.parent}")
+    return path
+
+
+def strategy_modules(strategy: str, *, planner: bool = True) -> tuple[Path, ...]:
+    """The domain modules of a strategy, plus ``planning.lp`` when ``planner``.
+
+    Agents reusing the domain description for diagnosis pass ``planner=False``.
+    """
+    if strategy not in _DOMAIN:
+        raise ValueError(f"unknown strategy {strategy!r}; expected one of {', '.join(STRATEGIES)}")
+    names = _DOMAIN[strategy] + (("planning.lp",) if planner else ())
+    return tuple(module_path(n) for n in names)
+
+
+@dataclass(frozen=True)
+class Program:
+    """A mission compiled for one strategy: instance facts and the modules to load with them.
+
+    ``length_bound`` is a proven lower bound on the mission length under the
+    strategy (``None`` when some target cannot be reached at all).
+    """
+
+    mission: str
+    strategy: str
+    objectives: tuple[str, ...]
+    horizon: int
+    facts: str
+    modules: tuple[Path, ...]
+    length_bound: int | None
+
+    @property
+    def module_names(self) -> tuple[str, ...]:
+        return tuple(p.name for p in self.modules)
+
+    def clingo_command(self, directory: str = "OUT") -> str:
+        """The plain-clingo command that reproduces the optimal plan from written files."""
+        files = " ".join(f"{directory}/{n}" for n in ("instance.lp", *self.module_names))
+        return f"clingo {files}"
+
+
+def pairs_within(points: Sequence[Point], radius: int) -> Iterator[tuple[int, int]]:
+    """Index pairs ``(i, j)``, ``i < j``, of points within ``radius`` (squared compare).
+
+    Points are bucketed into cells one radius wide, so only neighbouring cells
+    are compared: linear in the number of points for evenly spread locations.
+    """
+    r2 = radius * radius
+    cell = max(radius, 1)
+    grid: dict[Point, list[int]] = defaultdict(list)
+    for i, p in enumerate(points):
+        grid[(p[0] // cell, p[1] // cell)].append(i)
+    for i, p in enumerate(points):
+        cx, cy = p[0] // cell, p[1] // cell
+        for gx in (cx - 1, cx, cx + 1):
+            for gy in (cy - 1, cy, cy + 1):
+                for j in grid.get((gx, gy), ()):
+                    if j > i and squared_distance(p, points[j]) <= r2:
+                        yield (i, j)
+
+
+def shortest_distances(mission: Mission, source: Point) -> dict[Point, int]:
+    """Breadth-first number of moves from ``source`` to every reachable location."""
+    dist = {source: 0}
+    queue = deque([source])
+    neighbours = mission.neighbours
+    while queue:
+        here = queue.popleft()
+        for nxt in neighbours.get(here, ()):
+            if nxt not in dist:
+                dist[nxt] = dist[here] + 1
+                queue.append(nxt)
+    return dist
+
+
+def compile_mission(mission: Mission, strategy: str = "aware") -> Program:
+    """Compile a checked mission for one strategy (``aware``, ``optimistic``, ``unaware``)."""
+    modules = strategy_modules(strategy)
+    bound = _length_bound(mission, strategy)
+    writer = _FactWriter()
+    _header(writer, mission, strategy, modules, bound)
+    _objects(writer, mission)
+    _geometry(writer, mission)
+    if strategy == "aware":
+        _radio(writer, mission)
+    _planning(writer, mission, bound)
+    return Program(
+        mission=mission.name,
+        strategy=strategy,
+        objectives=tuple(mission.objectives),
+        horizon=mission.horizon,
+        facts=writer.text(),
+        modules=modules,
+        length_bound=bound,
+    )
+
+
+class _FactWriter:
+    """Collects fact lines; terms are built only through :mod:`uavdsl.compile.terms`."""
+
+    def __init__(self) -> None:
+        self._lines: list[str] = []
+
+    def comment(self, text: str) -> None:
+        self._lines.append(f"% {_printable(text)}")
+
+    def blank(self) -> None:
+        self._lines.append("")
+
+    def fact(self, predicate: str, *args: object) -> None:
+        self._lines.append(f"{predicate}({','.join(str(a) for a in args)}).")
+
+    def raw(self, line: str) -> None:
+        self._lines.append(line)
+
+    def text(self) -> str:
+        return "\n".join(self._lines) + "\n"
+
+
+_UNPRINTABLE = re.compile(r"[^\x20-\x7e]")
+
+
+def _printable(text: str) -> str:
+    """Comment text on one line: a file name cannot end the comment and inject code."""
+    return _UNPRINTABLE.sub("?", text)
+
+
+def _header(
+    w: _FactWriter, mission: Mission, strategy: str, modules: Iterable[Path], bound: int | None
+) -> None:
+    w.comment(f"uavdsl instance: mission {mission.name}, strategy {strategy}")
+    w.comment(f"source: {mission.source}")
+    w.comment(f"objectives: {', '.join(mission.objectives)}; horizon {mission.horizon}")
+    w.comment(f"modules: {' '.join(p.name for p in modules)}")
+    w.comment("run: clingo instance.lp " + " ".join(p.name for p in modules))
+    w.blank()
+    w.comment("clingo's incremental mode: solve horizons 0..horizon, stop at the first plan")
+    w.raw(f"#const imax={mission.horizon + 1}.")
+    if tuple(mission.objectives)[:1] == ("staleness",):
+        w.comment("staleness first: every horizon must be tried (see docs/asp.md)")
+        w.raw(f"#const imin={mission.horizon + 1}.")
+    w.blank()
+
+
+def _objects(w: _FactWriter, mission: Mission) -> None:
+    w.comment("objects")
+    w.fact("base", name_term(mission.base))
+    for r in mission.relays:
+        w.fact("relay", name_term(r))
+    for t in mission.targets:
+        w.fact("target", name_term(t))
+    for u in mission.uavs:
+        w.fact("uav", name_term(u))
+    w.blank()
+    w.comment("where things are: fixed radio nodes, targets, UAV starts")
+    for n in (mission.base, *mission.relays):
+        w.fact("node_at", name_term(n), point_term(mission.position[n]))
+    for t in mission.targets:
+        w.fact("target_at", name_term(t), point_term(mission.position[t]))
+    for u in mission.uavs:
+        w.fact("start", name_term(u), point_term(mission.position[u]))
+    w.blank()
+
+
+def _geometry(w: _FactWriter, mission: Mission) -> None:
+    w.comment("locations, and neighbour pairs (both directions) from move range, link, nofly")
+    for p in mission.locations:
+        w.fact("location", point_term(p))
+    neighbours = mission.neighbours
+    for p in mission.locations:
+        for q in neighbours.get(p, ()):
+            w.fact("neighbour", point_term(p), point_term(q))
+    w.blank()
+
+
+def _components(mission: Mission) -> tuple[dict[str, str], list[tuple[str, str]]]:
+    """Components of the fixed network (named by first member) and its links, in order."""
+    fixed = (mission.base, *mission.relays)
+    points = [mission.position[n] for n in fixed]
+    parent = list(range(len(fixed)))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    links = sorted(pairs_within(points, mission.radio_range))
+    for i, j in links:
+        a, b = find(i), find(j)
+        if a != b:
+            parent[max(a, b)] = min(a, b)
+    component = {n: fixed[find(i)] for i, n in enumerate(fixed)}
+    return component, [(fixed[i], fixed[j]) for i, j in links]
+
+
+def _radio(w: _FactWriter, mission: Mission) -> None:
+    locations = list(mission.locations)
+    w.comment("location pairs within radio range (both directions, each location with itself)")
+    in_range: dict[int, list[int]] = defaultdict(list)
+    for i, j in pairs_within(locations, mission.radio_range):
+        in_range[i].append(j)
+        in_range[j].append(i)
+    for i, p in enumerate(locations):
+        for j in sorted([i, *in_range[i]]):
+            w.fact("in_range", point_term(p), point_term(locations[j]))
+    w.blank()
+
+    component, links = _components(mission)
+    fixed = (mission.base, *mission.relays)
+    w.comment("components of the fixed network (base and relays), named by their first member")
+    for n in fixed:
+        if component[n] == n:
+            w.fact("component", name_term(n))
+    for n in fixed:
+        w.fact("member", name_term(n), name_term(component[n]))
+    for a, b in links:
+        w.fact("fixed_link", name_term(a), name_term(b))
+    w.blank()
+
+    w.comment("which fixed nodes, and so which components, are within radio range of a location")
+    node_points = [mission.position[n] for n in fixed]
+    covering: dict[Point, list[str]] = defaultdict(list)
+    for p, n in _within_each(locations, node_points, fixed, mission.radio_range):
+        covering[p].append(n)
+    for p in locations:
+        comps = dict.fromkeys(component[n] for n in covering[p])
+        for c in comps:
+            w.fact("covers", name_term(c), point_term(p))
+    for p in locations:
+        for n in covering[p]:
+            w.fact("node_covers", name_term(n), point_term(p))
+    w.blank()
+
+
+def _within_each(
+    locations: Sequence[Point], points: Sequence[Point], names: Sequence[str], radius: int
+) -> Iterator[tuple[Point, str]]:
+    """``(location, name)`` for every named point within ``radius`` of a location, in order."""
+    r2 = radius * radius
+    cell = max(radius, 1)
+    grid: dict[Point, list[int]] = defaultdict(list)
+    for i, p in enumerate(points):
+        grid[(p[0] // cell, p[1] // cell)].append(i)
+    for loc in locations:
+        cx, cy = loc[0] // cell, loc[1] // cell
+        hits = [
+            i
+            for gx in (cx - 1, cx, cx + 1)
+            for gy in (cy - 1, cy, cy + 1)
+            for i in grid.get((gx, gy), ())
+            if squared_distance(loc, points[i]) <= r2
+        ]
+        for i in sorted(hits):
+            yield (loc, names[i])
+
+
+def twins(mission: Mission) -> list[tuple[str, str]]:
+    """Consecutive UAVs (declaration order) with the same start: interchangeable in any plan."""
+    by_start: dict[Point, list[str]] = defaultdict(list)
+    for u in mission.uavs:
+        by_start[mission.position[u]].append(u)
+    pairs = []
+    for u in mission.uavs:
+        group = by_start[mission.position[u]]
+        i = group.index(u)
+        if i + 1 < len(group):
+            pairs.append((u, group[i + 1]))
+    return pairs
+
+
+def _length_bound(mission: Mission, strategy: str) -> int | None:
+    """A lower bound on the length of any plan; ``None`` when a target is unreachable.
+
+    Every picture must be taken: some UAV must reach the target, so the length
+    is at least ``max_t min_u dist(u, t)``. Without radio (``unaware``) the
+    picture must also be flown to the base: ``max_t min_u dist(u, t) + dist(t, base)``.
+    """
+    starts: Mapping[str, dict[Point, int]] = {}
+    for u in mission.uavs:
+        p = mission.position[u]
+        if p not in starts:
+            starts[p] = shortest_distances(mission, p)  # type: ignore[index]
+    home = shortest_distances(mission, mission.position[mission.base])
+    bound = 0
+    for t in mission.targets:
+        tp = mission.position[t]
+        back = home.get(tp) if strategy == "unaware" else 0
+        if back is None:
+            return None
+        reach = [d[tp] for d in starts.values() if tp in d]  # type: ignore[union-attr]
+        if not reach:
+            return None
+        bound = max(bound, min(reach) + back)
+    return bound
+
+
+def _planning(w: _FactWriter, mission: Mission, bound: int | None) -> None:
+    w.comment("planning: objective priorities (higher first), length bound, twins")
+    n = len(mission.objectives)
+    for i, objective in enumerate(mission.objectives):
+        w.fact("objective", objective, n - i)
+    if bound is None:
+        w.comment("a target cannot be reached by any UAV: no horizon can succeed")
+    w.fact("length_bound", mission.horizon + 1 if bound is None else bound)
+    pairs = twins(mission)
+    for a, b in pairs:
+        w.fact("twin", name_term(a), name_term(b))
+    if pairs:
+        w.comment("rank of each location in coordinate order, to order the paths of twins")
+        for i, p in enumerate(mission.locations):
+            w.fact("rank", point_term(p), i)

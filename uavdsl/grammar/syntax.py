@@ -1,0 +1,170 @@
+"""The loaded mission grammar: the Lark parser, its post-lexer and the keyword table.
+
+The grammar text lives in ``mission.lark`` (package data) and is compiled once
+per process (:func:`mission_parser` is cached). The post-lexer is where the
+language's line structure and lexical limits live, because they concern the
+token stream rather than the tree:
+
+- a newline inside ``( )`` or right after a comma continues the statement;
+- blank lines and comment-only lines collapse into one statement separator;
+- a NAME spelled like a keyword becomes that keyword's token, so a keyword
+  used as a name is a syntax error in every parser state (the contextual lexer
+  alone would happily read ``relay`` as a name after ``base``);
+- integer literals longer than ``MAX_INT_DIGITS`` digits and names longer than
+  ``MAX_NAME_LENGTH`` characters are refused before anything converts them.
+
+Problems found here are raised as :class:`TokenProblem`, in source order,
+interleaved with the parser's own errors, so "the first syntax error" is
+really the first one in the file.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from collections.abc import Iterator
+from importlib import resources
+
+from lark import Lark, Token
+from lark.lark import PostLex
+
+from uavdsl import limits
+
+__all__ = [
+    "KEYWORDS",
+    "STATEMENT_KEYWORDS",
+    "EVENT_KEYWORDS",
+    "NAME_PATTERN",
+    "TokenProblem",
+    "mission_parser",
+    "keyword_terminals",
+]
+
+NAME_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+"""The spelling of a name (spec section 1); keywords share it but are not names."""
+
+STATEMENT_KEYWORDS = (
+    "mission",
+    "radio",
+    "move",
+    "sensing",
+    "horizon",
+    "base",
+    "relay",
+    "target",
+    "waypoint",
+    "waypoints",
+    "uav",
+    "link",
+    "nofly",
+    "include",
+    "optimize",
+    "at",
+)
+"""The words that can start a statement, used to suggest a fix for an unknown one."""
+
+EVENT_KEYWORDS = ("fail", "repair", "abort", "lose", "divert", "block", "unblock")
+"""The words that can follow ``at step N:``."""
+
+
+class TokenProblem(Exception):
+    """A lexical problem found by the post-lexer; the parser turns it into a Diagnostic."""
+
+    def __init__(self, code: str, message: str, token: Token, help: str | None = None):
+        super().__init__(message)
+        self.code = code
+        self.message = message
+        self.token = token
+        self.help = help
+
+
+class _LinePostLexer(PostLex):
+    """Applies the line rules and the lexical limits to the token stream (see module doc)."""
+
+    # The contextual lexer only tries the terminals of the current parser state.
+    # Newlines must always be seen (to be dropped inside parentheses), and NAME
+    # must always compete so that `linkw1` is read as one word, never as the
+    # keyword `link` followed by the name `w1`.
+    always_accept = ("_NL", "NAME")
+
+    def __init__(self) -> None:
+        self.keywords: dict[str, str] = {}
+
+    def process(self, stream: Iterator[Token]) -> Iterator[Token]:
+        depth = 0
+        previous: Token | None = None
+        for token in stream:
+            kind = token.type
+            if kind == "_NL":
+                if depth > 0 or previous is None or previous.type in ("COMMA", "_NL"):
+                    continue
+            elif kind == "LPAR":
+                depth += 1
+            elif kind == "RPAR":
+                depth = max(0, depth - 1)
+            elif kind == "INT":
+                _check_int(token)
+            elif kind == "NAME":
+                token = self._classify_word(token)
+            previous = token
+            yield token
+
+    def _classify_word(self, token: Token) -> Token:
+        keyword = self.keywords.get(token.value)
+        if keyword is not None:
+            return Token.new_borrow_pos(keyword, token.value, token)
+        if len(token.value) > limits.MAX_NAME_LENGTH:
+            raise TokenProblem(
+                "E006",
+                f"name is {len(token.value)} characters long; "
+                f"the limit is {limits.MAX_NAME_LENGTH}",
+                token,
+                help="choose a shorter name",
+            )
+        return token
+
+
+def _check_int(token: Token) -> None:
+    digits = len(token.value.lstrip("-"))
+    if digits > limits.MAX_INT_DIGITS:
+        raise TokenProblem(
+            "E005",
+            f"number has {digits} digits; the limit is {limits.MAX_INT_DIGITS}",
+            token,
+            help="mission numbers are grid units, steps and ranges; none needs this many digits",
+        )
+
+
+def keyword_terminals(parser: Lark) -> dict[str, str]:
+    """Map every keyword of the grammar (a quoted word) to its terminal name."""
+    table: dict[str, str] = {}
+    for terminal in parser.terminals:
+        pattern = terminal.pattern
+        if pattern.type == "str" and NAME_PATTERN.fullmatch(pattern.value):
+            table[pattern.value] = terminal.name
+    return table
+
+
+@functools.cache
+def mission_parser() -> Lark:
+    """The compiled LALR parser (built on first use, then shared)."""
+    text = resources.files("uavdsl.grammar").joinpath("mission.lark").read_text("utf-8")
+    postlex = _LinePostLexer()
+    parser = Lark(
+        text,
+        parser="lalr",
+        lexer="contextual",
+        postlex=postlex,
+        propagate_positions=True,
+        maybe_placeholders=True,
+    )
+    postlex.keywords = keyword_terminals(parser)
+    return parser
+
+
+def _keywords() -> frozenset[str]:
+    return frozenset(keyword_terminals(mission_parser()))
+
+
+KEYWORDS: frozenset[str] = _keywords()
+"""Every reserved word of the language (spec section 1: keywords are not names)."""

@@ -1,0 +1,98 @@
+"""Diagnostic codes of ``uavdsl render``: problems with its inputs other than the mission file.
+
+The mission file's own problems keep the front end's codes. These cover the
+plan document, the simulation trace, the step asked for and the PNG backend;
+each is reported as a located :class:`~uavdsl.diagnostics.Diagnostic` (the
+span points into the plan or trace file, or at the output file), never as a
+traceback. ``bad`` and ``good`` are command lines here, not missions.
+"""
+
+from __future__ import annotations
+
+from uavdsl.diagnostics import Rule
+
+__all__ = [
+    "BAD_PLAN",
+    "PLAN_MISMATCH",
+    "BAD_TRACE",
+    "TRACE_MISMATCH",
+    "STEP_OUT_OF_RANGE",
+    "NO_PNG_BACKEND",
+    "BAD_OUTPUT",
+    "NO_PLANNER",
+    "RULES",
+]
+
+BAD_PLAN = "E901"
+PLAN_MISMATCH = "E902"
+BAD_TRACE = "E903"
+TRACE_MISMATCH = "E904"
+STEP_OUT_OF_RANGE = "E905"
+NO_PNG_BACKEND = "E906"
+BAD_OUTPUT = "E907"
+NO_PLANNER = "E908"
+
+RULES: tuple[Rule, ...] = (
+    Rule(
+        BAD_PLAN,
+        "bad-plan-document",
+        "The --plan file is not a readable plan document (JSON or YAML, docs/plan-format.md).",
+        bad="uavdsl render m.mission --plan notes.txt -o map.svg",
+        good="uavdsl plan m.mission -o plan.json && uavdsl render m.mission --plan plan.json",
+    ),
+    Rule(
+        PLAN_MISMATCH,
+        "plan-does-not-match-mission",
+        "The plan is for another mission, or names UAVs that the mission does not have.",
+        bad="uavdsl render other.mission --plan plan.json",
+        good="uavdsl render m.mission --plan plan.json  # the mission the plan was made for",
+    ),
+    Rule(
+        BAD_TRACE,
+        "bad-trace",
+        "The --trace file does not follow docs/trace-format.md (uavdsl-trace/1).",
+        bad="uavdsl render m.mission --trace plan.json -o replay.html",
+        good="uavdsl simulate m.mission --trace run.jsonl && "
+        "uavdsl render m.mission --trace run.jsonl -o replay.html",
+    ),
+    Rule(
+        TRACE_MISMATCH,
+        "trace-does-not-match-mission",
+        "The trace is of another mission, or names objects that the mission does not have.",
+        bad="uavdsl render other.mission --trace run.jsonl -o replay.html",
+        good="uavdsl render m.mission --trace run.jsonl -o replay.html",
+    ),
+    Rule(
+        STEP_OUT_OF_RANGE,
+        "step-out-of-range",
+        "--step asks for a step that the plan's horizon or the trace does not have.",
+        bad="uavdsl render m.mission --trace run.jsonl --step 99 -o step.svg",
+        good="uavdsl render m.mission --trace run.jsonl --step 6 -o step.svg",
+    ),
+    Rule(
+        NO_PNG_BACKEND,
+        "no-png-backend",
+        "A PNG was asked for but neither cairosvg (with the cairo library) nor chromium is "
+        "available to rasterize the SVG.",
+        bad="uavdsl render m.mission -o map.png  # on a machine without cairo or chromium",
+        good="pip install 'uavdsl[png]' && uavdsl render m.mission -o map.png",
+        explanation="Install the `png` extra (cairosvg) and the system cairo library "
+        "(Debian: libcairo2), or chromium; or write an SVG instead.",
+    ),
+    Rule(
+        BAD_OUTPUT,
+        "unsupported-output",
+        "The output's extension or the combination of options asks for a picture "
+        "that render cannot make.",
+        bad="uavdsl render m.mission -o replay.html  # a replay needs --trace or --simulate",
+        good="uavdsl render m.mission --trace run.jsonl -o replay.html",
+    ),
+    Rule(
+        NO_PLANNER,
+        "stage-not-available",
+        "--strategy or --simulate needs the planner or the simulator, which this "
+        "installation does not provide or which failed to run.",
+        bad="uavdsl render m.mission --simulate -o replay.html  # without the simulator",
+        good="uavdsl render m.mission --trace run.jsonl -o replay.html",
+    ),
+)

@@ -1,0 +1,341 @@
+"""Reading simulation traces (``docs/trace-format.md``, ``uavdsl-trace/1``) for replays.
+
+A trace is the replay's input contract. :func:`parse_trace` checks every line
+against the documented format and returns it normalised (every optional key
+present, lists sorted as documented), so the replay page needs no defaults;
+a line that does not follow the format becomes a :class:`MissionError`
+located at that line of the trace file. :func:`trace_problems` then checks
+that the trace belongs to the mission it is drawn over.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from uavdsl.diagnostics import Diagnostic, MissionError, Span
+from uavdsl.model import Mission, Point
+from uavdsl.render.codes import BAD_TRACE, TRACE_MISMATCH
+
+__all__ = ["TRACE_FORMAT", "MAX_TRACE_BYTES", "Trace", "parse_trace", "trace_problems"]
+
+TRACE_FORMAT = "uavdsl-trace/1"
+MAX_TRACE_BYTES = 64 * 1024 * 1024
+"""Largest trace read; the whole trace is embedded in the replay page."""
+
+UAV_STATUSES = ("active", "aborted", "lost", "diverted", "done")
+
+
+@dataclass(frozen=True)
+class Trace:
+    """A parsed trace: the header, one record per step (step ``i`` at index ``i``), the summary.
+
+    ``lines`` gives the trace-file line of each step, for diagnostics.
+    ``summary`` is ``None`` for a trace that stops before its summary line (a
+    simulation that was interrupted can still be replayed).
+    """
+
+    file: str
+    header: Mapping[str, Any]
+    steps: tuple[Mapping[str, Any], ...]
+    summary: Mapping[str, Any] | None
+    lines: tuple[int, ...]
+
+    def step(self, n: int) -> Mapping[str, Any]:
+        return self.steps[n]
+
+    def to_dict(self) -> dict[str, Any]:
+        """The normalised trace as one JSON-ready value (what the replay page embeds)."""
+        return {"header": dict(self.header), "steps": list(self.steps), "summary": self.summary}
+
+
+class _Bad(Exception):
+    """A format problem inside one line; turned into a located diagnostic by the caller."""
+
+
+def _need(obj: Mapping[str, Any], key: str, kind: type | tuple[type, ...], where: str) -> Any:
+    if key not in obj:
+        raise _Bad(f"{where}: missing key {key!r}")
+    value = obj[key]
+    if not isinstance(value, kind) or isinstance(value, bool) and kind is not bool:
+        raise _Bad(f"{where}: {key!r} must be {_kind_name(kind)}, got {value!r:.60}")
+    return value
+
+
+def _kind_name(kind: type | tuple[type, ...]) -> str:
+    names = {str: "a string", int: "an integer", list: "a list", dict: "an object", bool: "a bool"}
+    kinds = kind if isinstance(kind, tuple) else (kind,)
+    return " or ".join(names.get(k, k.__name__) for k in kinds)
+
+
+def _point(value: Any, where: str) -> list[int]:
+    ok = (
+        isinstance(value, list)
+        and len(value) == 2
+        and all(isinstance(c, int) and not isinstance(c, bool) for c in value)
+    )
+    if not ok:
+        raise _Bad(f"{where}: a location is [x, y] with integers, got {value!r:.60}")
+    return [value[0], value[1]]
+
+
+def _names(value: Any, where: str) -> list[str]:
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        raise _Bad(f"{where}: expected a list of names, got {value!r:.60}")
+    return sorted(value)
+
+
+def _objects(header: Mapping[str, Any], key: str, place: str) -> list[dict[str, Any]]:
+    out = []
+    for i, entry in enumerate(_need(header, key, list, "header")):
+        where = f"header {key}[{i}]"
+        if not isinstance(entry, dict):
+            raise _Bad(f"{where}: expected an object with 'name' and {place!r}")
+        out.append(
+            {"name": _need(entry, "name", str, where), place: _point(entry.get(place), where)}
+        )
+    return out
+
+
+def _header(obj: Any) -> dict[str, Any]:
+    if not isinstance(obj, dict):
+        raise _Bad("the header is a JSON object")
+    if obj.get("format") != TRACE_FORMAT:
+        raise _Bad(f"'format' must be {TRACE_FORMAT!r}, got {obj.get('format')!r:.60}")
+    base = _need(obj, "base", dict, "header")
+    header: dict[str, Any] = {
+        "format": TRACE_FORMAT,
+        "mission": _need(obj, "mission", str, "header"),
+        "strategy": obj.get("strategy") if isinstance(obj.get("strategy"), str) else None,
+        "seed": obj.get("seed"),
+        "base": {
+            "name": _need(base, "name", str, "header base"),
+            "at": _point(base.get("at"), "header base"),
+        },
+        "relays": _objects(obj, "relays", "at"),
+        "targets": _objects(obj, "targets", "at"),
+        "uavs": _objects(obj, "uavs", "start"),
+        "locations": [_point(p, "header locations") for p in obj.get("locations") or []],
+    }
+    for key in ("horizon", "radio_range", "move_range", "sensing_range"):
+        value = obj.get(key)
+        header[key] = value if isinstance(value, int) and not isinstance(value, bool) else None
+    plan = obj.get("plan") or {}
+    if not isinstance(plan, dict):
+        raise _Bad("header: 'plan' maps each UAV to its path")
+    header["plan"] = {
+        str(u): [_point(p, f"header plan {u}") for p in _need(plan, u, list, "header plan")]
+        for u in sorted(plan)
+    }
+    return header
+
+
+def _pairs(value: Any, where: str) -> list[list[str]]:
+    if not isinstance(value, list):
+        raise _Bad(f"{where}: expected a list of pairs")
+    out = []
+    for pair in value:
+        if not (
+            isinstance(pair, list) and len(pair) == 2 and all(isinstance(n, str) for n in pair)
+        ):
+            raise _Bad(f"{where}: a pair is [name, name], got {pair!r:.60}")
+        out.append(sorted(pair))
+    return sorted(out)
+
+
+def _step(obj: Any, expected: int) -> dict[str, Any]:
+    if not isinstance(obj, dict):
+        raise _Bad("a step line is a JSON object")
+    step = _need(obj, "step", int, "step line")
+    if step != expected:
+        raise _Bad(f"expected step {expected} here, got step {step} (steps are in order from 0)")
+    where = f"step {step}"
+    uavs = {}
+    for name, entry in sorted(_need(obj, "uavs", dict, where).items()):
+        w = f"{where} uav {name}"
+        if not isinstance(entry, dict):
+            raise _Bad(f"{w}: expected an object")
+        status = entry.get("status", "active")
+        if status not in UAV_STATUSES:
+            raise _Bad(f"{w}: status must be one of {', '.join(UAV_STATUSES)}, got {status!r:.60}")
+        radio = entry.get("radio", True)
+        if not isinstance(radio, bool):
+            raise _Bad(f"{w}: 'radio' must be true or false")
+        uavs[name] = {
+            "at": _point(entry.get("at"), w),
+            "status": status,
+            "radio": radio,
+            "pictures": _names(entry.get("pictures", []), w + " pictures"),
+        }
+    holders = obj.get("holders") or {}
+    if not isinstance(holders, dict):
+        raise _Bad(f"{where}: 'holders' maps radio nodes to targets")
+    received = obj.get("received") or {}
+    if not isinstance(received, dict) or not all(
+        isinstance(v, int) and not isinstance(v, bool) for v in received.values()
+    ):
+        raise _Bad(f"{where}: 'received' maps targets to steps")
+    contact = obj.get("contact") or []
+    if not isinstance(contact, list):
+        raise _Bad(f"{where}: 'contact' is a list of groups")
+    return {
+        "step": step,
+        "uavs": uavs,
+        "down": _names(obj.get("down", []), where + " down"),
+        "blocked": _blocked(obj.get("blocked", []), where),
+        "links": _pairs(obj.get("links", []), where + " links"),
+        "contact": sorted((_names(g, where + " contact") for g in contact), key=lambda g: g[:1]),
+        "holders": {n: _names(ts, f"{where} holders {n}") for n, ts in sorted(holders.items())},
+        "base_pictures": _names(obj.get("base_pictures", []), where + " base_pictures"),
+        "received": dict(sorted(received.items())),
+        "events": _events(obj.get("events", []), where),
+        "agents": _agents(obj.get("agents", {}), where),
+    }
+
+
+def _blocked(value: Any, where: str) -> list[list[list[int]]]:
+    if not isinstance(value, list):
+        raise _Bad(f"{where}: 'blocked' is a list of location pairs")
+    out = []
+    for pair in value:
+        if not (isinstance(pair, list) and len(pair) == 2):
+            raise _Bad(f"{where}: a blocked pair is [[x, y], [x, y]], got {pair!r:.60}")
+        out.append(sorted(_point(p, where + " blocked") for p in pair))
+    return sorted(out)
+
+
+def _events(value: Any, where: str) -> list[dict[str, Any]]:
+    if not isinstance(value, list):
+        raise _Bad(f"{where}: 'events' is a list")
+    out = []
+    for ev in value:
+        if not isinstance(ev, dict):
+            raise _Bad(f"{where}: an event is an object with 'kind'")
+        entry = {
+            "kind": _need(ev, "kind", str, where + " event"),
+            "subjects": _names(ev.get("subjects", []), where + " event subjects"),
+        }
+        for extra in ("place", "pair"):
+            if extra in ev:
+                entry[extra] = ev[extra]
+        out.append(entry)
+    return out
+
+
+def _agents(value: Any, where: str) -> dict[str, dict[str, Any]]:
+    if not isinstance(value, dict):
+        raise _Bad(f"{where}: 'agents' maps UAVs to what they did")
+    out = {}
+    for name, entry in sorted(value.items()):
+        w = f"{where} agent {name}"
+        if not isinstance(entry, dict):
+            raise _Bad(f"{w}: expected an object")
+        note = entry.get("note")
+        replanned = entry.get("replanned", False)
+        if not isinstance(replanned, bool):
+            raise _Bad(f"{w}: 'replanned' must be true or false")
+        out[name] = {
+            "unexpected": _strings(entry.get("unexpected", []), w + " unexpected"),
+            "explanation": _strings(entry.get("explanation", []), w + " explanation"),
+            "replanned": replanned,
+            "plan": [_point(p, w + " plan") for p in entry.get("plan") or []],
+            "note": note if isinstance(note, str) else None,
+        }
+    return out
+
+
+def _strings(value: Any, where: str) -> list[str]:
+    """Like :func:`_names` but keeps the order: observations are listed as the agent gave them."""
+    if not isinstance(value, list) or not all(isinstance(v, str) for v in value):
+        raise _Bad(f"{where}: expected a list of strings")
+    return list(value)
+
+
+def _summary(obj: Mapping[str, Any]) -> dict[str, Any]:
+    summary = obj["summary"]
+    if not isinstance(summary, dict):
+        raise _Bad("'summary' is an object")
+    return dict(summary)
+
+
+def parse_trace(text: str, file: str) -> Trace:
+    """Read a JSON Lines trace; raises :class:`MissionError` (``E903``) located at the bad line."""
+    header: dict[str, Any] | None = None
+    steps: list[dict[str, Any]] = []
+    lines: list[int] = []
+    summary: dict[str, Any] | None = None
+    for number, raw in enumerate(text.splitlines(), start=1):
+        if not raw.strip():
+            continue
+        try:
+            try:
+                obj = json.loads(raw)
+            except json.JSONDecodeError as exc:
+                raise _Bad(f"not JSON: {exc.msg}") from None
+            if summary is not None:
+                raise _Bad("nothing may follow the summary line")
+            if header is None:
+                header = _header(obj)
+            elif isinstance(obj, dict) and "summary" in obj:
+                summary = _summary(obj)
+            else:
+                steps.append(_step(obj, len(steps)))
+                lines.append(number)
+        except _Bad as exc:
+            span = Span(file, number, 1, number, len(raw) + 1)
+            raise MissionError([Diagnostic(BAD_TRACE, str(exc), span)]) from None
+    if header is None:
+        raise MissionError([Diagnostic(BAD_TRACE, "the trace is empty", Span.point(file))])
+    if not steps:
+        raise MissionError(
+            [Diagnostic(BAD_TRACE, "the trace has no step lines", Span.point(file, 1))]
+        )
+    return Trace(file, header, tuple(steps), summary, tuple(lines))
+
+
+def _as_point(p: list[int]) -> Point:
+    return (p[0], p[1])
+
+
+def trace_problems(trace: Trace, mission: Mission) -> list[Diagnostic]:
+    """Why ``trace`` cannot be drawn over ``mission`` (``E904``); empty when it can.
+
+    The trace must be of this mission (same name), its fixed objects must stand
+    where the mission puts them, and every step must place every UAV of the
+    mission; names of radio nodes and targets must be the mission's.
+    """
+    problems: list[Diagnostic] = []
+
+    def bad(message: str, line: int = 1) -> None:
+        if len(problems) < 20:
+            problems.append(Diagnostic(TRACE_MISMATCH, message, Span.point(trace.file, line)))
+
+    header = trace.header
+    if header["mission"] != mission.name:
+        bad(f"the trace is of mission {header['mission']!r}, not {mission.name!r}")
+        return problems
+    fixed = [header["base"], *header["relays"], *header["targets"]]
+    for obj in fixed:
+        where = mission.position.get(obj["name"])
+        if where is None or where != _as_point(obj["at"]):
+            bad(f"{obj['name']} is at {tuple(obj['at'])} in the trace, not in the mission")
+    nodes = set(mission.radio_nodes)
+    targets = set(mission.targets)
+    for step, line in zip(trace.steps, trace.lines, strict=True):
+        n = step["step"]
+        missing = [u for u in mission.uavs if u not in step["uavs"]]
+        if missing:
+            bad(f"step {n} does not place {', '.join(missing)}", line)
+        unknown = sorted(set(step["uavs"]) - set(mission.uavs))
+        named = set(step["down"]) | set(step["holders"]) | {x for p in step["links"] for x in p}
+        unknown += sorted(named - nodes)
+        if unknown:
+            bad(f"step {n} names radio nodes that the mission does not have: {unknown}", line)
+        pictures = {t for ts in step["holders"].values() for t in ts} | set(step["base_pictures"])
+        pictures |= {t for u in step["uavs"].values() for t in u["pictures"]}
+        strange = sorted(pictures - targets)
+        if strange:
+            bad(f"step {n} names targets that the mission does not have: {strange}", line)
+    return problems

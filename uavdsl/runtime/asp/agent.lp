@@ -1,0 +1,158 @@
+% agent.lp -- one UAV's view of the world: the paper's history, reality check,
+% diagnosis and replanning (spec section 6), on top of the planner's domain
+% modules motion.lp, network.lp, pictures.lp and aware.lp (uavdsl/compile/asp).
+%
+% Instance facts: the compiler's (uavdsl.compile.compile_mission, strategy
+% "aware"), plus, written by uavdsl/runtime/reasoning.py:
+%   me(U)                 this agent's UAV;
+%   other(V)              every other UAV;
+%   mission_move(V,M,S)   the mission plan moves V to M during step S;
+%   horizon(H)            the last step.
+% Per step, in program parts grounded as the history grows:
+%   observed(s)   obs(F,true|false,s) facts: what the UAV observed at step s;
+%   did(s)        hpd(move(U,M),s): the move the UAV attempted during s.
+%
+% Every call of the four reasoning functions uses the same ground program; the
+% externals below select what it computes (see reasoning.py):
+%   explaining(S)  exogenous actions at step S may be hypothesized (explain);
+%   accepted(E,S)  the agent's current explanation: E occurred at S;
+%   goal_check(S)  look for a model in which the base lacks a picture at S;
+%   planning       the objectives of compute_plan are active.
+
+#program base.
+
+#external planning.
+
+% A radio node that is down from step 0 on: o(break(N),-1), so that even the
+% first observation can be explained.
+{ o(break(N),-1) } :- node(N), explaining(-1).
+#external explaining(-1).
+#external accepted(break(N),-1) : node(N).
+o(break(N),-1) :- accepted(break(N),-1).
+h(down(N),0) :- o(break(N),-1).
+#minimize{ 1@9,break(N),0 : o(break(N),-1), explaining(-1) }.
+
+% What the Python side reads back: occurrences, and the fluents an agent
+% observes (to say which observations were unexpected).
+#show.
+#show o/2.
+#show h(at(V,L),S) : h(at(V,L),S), uav(V).
+#show h(in_contact(U,N),S) : h(in_contact(U,N),S), me(U).
+#show h(has(N,T),S) : h(has(N,T),S), me(N).
+#show h(has(B,T),S) : h(has(B,T),S), base(B).
+#show h(down(U),S) : h(down(U),S), me(U).
+#show received/2.
+
+#program step(t).
+
+% ---------------------------------------------------------------------------
+% Exogenous actions (the paper's diagnosis). Each either is hypothesized
+% (explaining) or belongs to the accepted explanation; none happens otherwise.
+
+% o(break(N),S): radio node N goes down from S+1 (its effect is network.lp's).
+{ o(break(N),t-1) } :- node(N), explaining(t-1), not h(down(N),t-1).
+% o(repair(N),S): radio node N is up again from S+1.
+{ o(repair(N),t-1) } :- node(N), explaining(t-1), h(down(N),t-1).
+% o(aborted(V),S): V stops executing the mission plan at S and stays.
+{ o(aborted(V),t-1) } :- other(V), explaining(t-1).
+% o(unpredictable(V),S): from S on, V moves as it pleases.
+{ o(unpredictable(V),t-1) } :- other(V), explaining(t-1).
+
+#external explaining(t-1).
+#external accepted(break(N),t-1) : node(N).
+#external accepted(repair(N),t-1) : node(N).
+#external accepted(aborted(V),t-1) : other(V).
+#external accepted(unpredictable(V),t-1) : other(V).
+o(E,t-1) :- accepted(E,t-1).
+
+% The effect of a repair: N is not down at S+1 (this defeats down's inertia).
+-h(down(N),t) :- o(repair(N),t-1), node(N).
+% A node that is up cannot break, a node that is down cannot be repaired.
+:- o(break(N),t-1), h(down(N),t-1).
+:- o(repair(N),t-1), not h(down(N),t-1).
+
+% ---------------------------------------------------------------------------
+% The other UAVs follow the mission plan, unless an exogenous action says
+% otherwise: halted(V,S) once V aborted, wild(V,S) once V moved unpredictably.
+halted(V,t-1) :- o(aborted(V),t-1).
+halted(V,t-1) :- halted(V,t-2), other(V).
+wild(V,t-1) :- o(unpredictable(V),t-1).
+wild(V,t-1) :- wild(V,t-2), other(V).
+
+o(move(V,M),t-1) :- mission_move(V,M,t-1), not halted(V,t-1), not wild(V,t-1).
+% A UAV that moves unpredictably makes at most one move per step, anywhere.
+{ o(move(V,M),t-1) : move_ok(V,M,t-1) } 1 :- wild(V,t-1).
+wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
+
+% One onset per UAV: aborting or turning unpredictable again changes nothing.
+:- o(aborted(V),t-1), halted(V,t-2).
+:- o(unpredictable(V),t-1), wild(V,t-2).
+
+% ---------------------------------------------------------------------------
+% The agent's own moves: attempted moves are read from the history (did(s));
+% the future ones are its plan (compute_plan chooses them).
+{ o(move(U,M),t-1) : move_ok(U,M,t-1) } 1 :- me(U).
+
+#program check(t).
+
+#external goal_check(t).
+% goal_achieved: is there a model in which some picture is not at the base at S?
+:- goal_check(t), not unfinished(t).
+
+% ---------------------------------------------------------------------------
+% The diagnosis prefers fewer events, and a UAV that stopped over one that
+% moved unpredictably (weights: break 1, repair 1, aborted 1, block 1,
+% unpredictable 2). Priority 9 is above every planning objective.
+#minimize{ 1@9,break(N),t : o(break(N),t-1), explaining(t-1) }.
+#minimize{ 1@9,repair(N),t : o(repair(N),t-1), explaining(t-1) }.
+#minimize{ 1@9,aborted(V),t : o(aborted(V),t-1), explaining(t-1) }.
+#minimize{ 2@9,unpredictable(V),t : o(unpredictable(V),t-1), explaining(t-1) }.
+
+% ---------------------------------------------------------------------------
+% compute_plan's objectives, lexicographic (higher priority first):
+% 5: a UAV that moved unpredictably is assumed to stay where it was last seen
+%    (its moves are exactly those the observations force);
+% 4: as many pictures as possible at the base by the horizon;
+% 3/2: the mission's objectives, length and staleness (objective/2 gives the
+%    order; the planner's pending/unfinished count them step by step);
+% 1: among equally good plans, the one with the fewest moves of its own.
+undelivered(T) :- horizon(t), target(T), not delivered(T,t).
+#minimize{ 1@5,V,t : wild_move(V,t-1), planning }.
+#minimize{ 1@4,T : undelivered(T), horizon(t), planning }.
+#minimize{ 1@P+1,t : unfinished(t), objective(length,P), planning }.
+#minimize{ 1@P+1,T,t : pending(T,t), objective(staleness,P), planning }.
+#minimize{ 1@1,M,t : me(U), o(move(U,M),t-1), planning }.
+
+% ---------------------------------------------------------------------------
+#program observed(s).
+
+% The reality check (the paper's): an observation contradicts the model.
+% Every fluent here is fully known to the model (a UAV is somewhere, a node is
+% down or not, a picture is held or not), so "not h" is the paper's "-h".
+% heed(s) is on unless the agent sets observations of step s aside (to see
+% what it expected at s, or when they cannot be explained at all).
+#external heed(s).
+:- obs(F,true,s), not h(F,s), heed(s).
+:- obs(F,false,s), h(F,s), heed(s).
+
+#program did(s).
+
+% The agent's executed action (the paper's hpd): its move during s happened,
+% unless the pair it tried turned out to be blocked (then it stayed, which
+% its next observation shows). A stay is the absence of hpd.
+:- me(U), o(move(U,M),s), not hpd(move(U,M),s).
+:- me(U), hpd(move(U,M),s), not o(move(U,M),s), not blocked_try(s).
+blocked_try(s) :- o(block(L,M),s).
+:- blocked_try(s), me(U), o(move(U,_),s).
+
+% o(block(L,M),S): the pair L -- M became unusable; hypothesized only for the
+% pair that the agent itself tried (others' moves are not observed as tries).
+{ o(block(L,M),s) } :- me(U), hpd(move(U,M),s), h(at(U,L),s), explaining(s).
+#external accepted(block(L,M),s) : me(U), hpd(move(U,M),s), location(L), neighbour(L,M).
+o(block(L,M),s) :- accepted(block(L,M),s).
+#minimize{ 1@9,block(L,M),s : o(block(L,M),s), explaining(s) }.
+
+% A blocked pair stays blocked (no unblock is ever hypothesized: a pair the
+% agent avoids cannot be observed to have reopened), in both directions.
+:- o(block(L,M),s), me(U), o(move(U,M),S), h(at(U,L),S), S > s.
+:- o(block(L,M),s), me(U), o(move(U,L),S), h(at(U,M),S), S > s.

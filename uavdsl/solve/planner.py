@@ -1,0 +1,357 @@
+"""The centralized mission planner: multi-shot clingo over a growing horizon.
+
+:func:`plan_mission` compiles the mission (:mod:`uavdsl.compile`), grounds
+``base`` and ``check(0)``, then for ``t = 1, 2, ...`` grounds ``step(t)`` and
+``check(t)``, switches the goal ``query(t)`` on (the previous one is
+released) and solves. Nothing already ground is ground again.
+
+Objective orders (spec section 3, Goal and optimality):
+
+* ``length, staleness`` (default): the first satisfiable horizon ``t`` is the
+  minimal mission length (a plan reaching the goal earlier would satisfy an
+  earlier horizon, since the base never loses a picture); staleness is then
+  minimized at ``t`` and the optimum found there is the lexicographic optimum.
+* ``staleness, length``: the solve at horizon ``t`` returns the lexicographic
+  optimum over all plans of length ``<= t`` (both objectives are sums over the
+  steps, so a plan that finished earlier keeps its costs). That optimum can
+  only improve as ``t`` grows, so the search stops at the mission horizon, or
+  earlier as soon as a plan with staleness 0 is found (no plan can beat 0, and
+  every plan of length ``<= t`` was already compared on length).
+
+Deterministic: one solver thread, a fixed configuration, outputs sorted; the
+same mission gives the same plan. With a time limit the best plan found so far
+is returned with ``optimal=False``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Literal
+
+import clingo
+
+from uavdsl.compile import Program, compile_mission
+from uavdsl.compile.terms import symbol_int, symbol_name, symbol_point
+from uavdsl.model import Mission, Point
+from uavdsl.plan import Metrics, Plan, TargetMetrics
+
+__all__ = [
+    "SOLVER_OPTIONS",
+    "Progress",
+    "SolveStats",
+    "PlanResult",
+    "NoPlan",
+    "plan_mission",
+    "solve_program",
+    "decode_plan",
+]
+
+SOLVER_OPTIONS = ("--opt-mode=opt", "--parallel-mode=1", "--seed=1", "--warn=none")
+"""The fixed clingo configuration: same input, same plan."""
+
+ProgressStatus = Literal["unsat", "model", "optimum", "timeout"]
+
+
+@dataclass(frozen=True)
+class Progress:
+    """One progress report: a horizon was decided, or a better model was found."""
+
+    horizon: int
+    status: ProgressStatus
+    elapsed: float
+    cost: tuple[int, ...] = ()
+
+
+@dataclass(frozen=True)
+class SolveStats:
+    """What the solver did. Times are wall-clock seconds since the call started."""
+
+    horizon: int
+    """The last horizon ground."""
+    ground_time: float
+    solve_time: float
+    total_time: float
+    first_plan_time: float | None
+    atoms: int
+    rules: int
+    models: int
+    solve_calls: int
+    optimal: bool
+    timed_out: bool
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "horizon": self.horizon,
+            "ground_time": round(self.ground_time, 4),
+            "solve_time": round(self.solve_time, 4),
+            "total_time": round(self.total_time, 4),
+            "first_plan_time": None
+            if self.first_plan_time is None
+            else round(self.first_plan_time, 4),
+            "atoms": self.atoms,
+            "rules": self.rules,
+            "models": self.models,
+            "solve_calls": self.solve_calls,
+            "optimal": self.optimal,
+            "timed_out": self.timed_out,
+        }
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """A plan and how it was found; ``plan.optimal`` says whether optimality was proven."""
+
+    plan: Plan
+    stats: SolveStats
+    program: Program = field(repr=False)
+
+    @property
+    def optimal(self) -> bool:
+        return self.plan.optimal
+
+
+class NoPlan(Exception):
+    """No plan was found: none exists within the horizon, or the time limit ran out first.
+
+    ``causes`` are what the planner could tell about why (unreachable target,
+    picture that cannot get back in time); ``suggestion`` is what to change.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        stats: SolveStats,
+        causes: Sequence[str] = (),
+        suggestion: str | None = None,
+    ) -> None:
+        super().__init__(message)
+        self.message = message
+        self.stats = stats
+        self.causes = tuple(causes)
+        self.suggestion = suggestion
+
+    @property
+    def timed_out(self) -> bool:
+        return self.stats.timed_out
+
+
+@dataclass
+class _Best:
+    """The best model seen so far (written from clingo's on_model callback)."""
+
+    symbols: tuple[clingo.Symbol, ...] = ()
+    cost: tuple[int, ...] = ()
+    horizon: int = -1
+    proven: bool = False
+    models: int = 0
+    first_at: float | None = None
+
+
+def plan_mission(
+    mission: Mission,
+    strategy: str = "aware",
+    *,
+    time_limit: float | None = None,
+    progress: Callable[[Progress], None] | None = None,
+) -> PlanResult:
+    """Plan ``mission`` under ``strategy``; raises :class:`NoPlan` when no plan is found.
+
+    ``time_limit`` (seconds, wall clock) bounds the whole call; when it runs out
+    the best plan so far is returned with ``optimal=False``.
+    """
+    program = compile_mission(mission, strategy)
+    best, stats = solve_program(program, time_limit=time_limit, progress=progress)
+    if not best.symbols:
+        raise _no_plan(mission, program, stats, time_limit)
+    plan = decode_plan(mission, program, best.symbols, optimal=stats.optimal)
+    return PlanResult(plan=plan, stats=stats, program=program)
+
+
+def solve_program(
+    program: Program,
+    *,
+    time_limit: float | None = None,
+    progress: Callable[[Progress], None] | None = None,
+) -> tuple[_Best, SolveStats]:
+    """Run the incremental search on a compiled program (also used by the benchmark).
+
+    Returns the best model's shown symbols (empty when none) and the statistics.
+    """
+    start = time.perf_counter()
+    deadline = None if time_limit is None else start + max(time_limit, 0.0)
+    ctl = clingo.Control(list(SOLVER_OPTIONS))
+    ctl.add("base", [], program.facts)
+    for module in program.modules:
+        ctl.load(str(module))
+    staleness_first = program.objectives[:1] == ("staleness",)
+    best = _Best()
+    ground_time = solve_time = 0.0
+    calls = 0
+    timed_out = False
+    optimal = False
+    horizon = 0
+    for t in range(program.horizon + 1):
+        horizon = t
+        g0 = time.perf_counter()
+        if t == 0:
+            ctl.ground([("base", []), ("check", [clingo.Number(0)])])
+        else:
+            ctl.ground([("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])])
+            ctl.release_external(clingo.Function("query", [clingo.Number(t - 1)]))
+        ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
+        s0 = time.perf_counter()
+        ground_time += s0 - g0
+        if deadline is not None and s0 >= deadline:
+            timed_out = True
+            break
+        status = _solve_horizon(ctl, t, best, start, deadline)
+        calls += 1
+        solve_time += time.perf_counter() - s0
+        if progress is not None:
+            progress(Progress(t, status, time.perf_counter() - start, best.cost))
+        if status == "timeout":
+            timed_out = True
+            break
+        if status == "unsat":
+            continue
+        if not staleness_first:
+            optimal = True
+            break
+        if best.cost and best.cost[0] == 0:
+            optimal = True
+            break
+    else:
+        # Staleness first: every horizon up to the mission's was solved to optimality.
+        optimal = bool(best.symbols) and staleness_first
+    lp = ctl.statistics["problem"]["lp"]
+    stats = SolveStats(
+        horizon=horizon,
+        ground_time=ground_time,
+        solve_time=solve_time,
+        total_time=time.perf_counter() - start,
+        first_plan_time=best.first_at,
+        atoms=int(lp["atoms"]),
+        rules=int(lp["rules"]),
+        models=best.models,
+        solve_calls=calls,
+        optimal=optimal and not timed_out,
+        timed_out=timed_out,
+    )
+    return best, stats
+
+
+def _solve_horizon(
+    ctl: clingo.Control, t: int, best: _Best, start: float, deadline: float | None
+) -> ProgressStatus:
+    """Optimize at horizon ``t``; the last model clingo reports is the optimum."""
+    found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
+
+    def on_model(model: clingo.Model) -> None:
+        found.append((tuple(model.symbols(shown=True)), tuple(model.cost)))
+        if best.first_at is None:
+            best.first_at = time.perf_counter() - start
+
+    with ctl.solve(on_model=on_model, async_=True) as handle:  # type: ignore[call-overload]
+        if deadline is None:
+            handle.wait()
+            finished = True
+        else:
+            finished = handle.wait(max(deadline - time.perf_counter(), 0.0))
+            if not finished:
+                handle.cancel()
+        result = handle.get()
+    best.models += len(found)
+    if found:
+        symbols, cost = found[-1]
+        # A later horizon only replaces the best when strictly better (staleness
+        # first); with length first the first satisfiable horizon ends the search.
+        if not best.symbols or cost < best.cost:
+            best.symbols, best.cost, best.horizon = symbols, cost, t
+    if not finished:
+        return "timeout"
+    if result.unsatisfiable:
+        return "unsat"
+    return "optimum"
+
+
+def decode_plan(
+    mission: Mission,
+    program: Program,
+    symbols: Sequence[clingo.Symbol],
+    *,
+    optimal: bool,
+) -> Plan:
+    """Read the plan and the predicted metrics from an answer set's shown symbols.
+
+    Paths end at the predicted mission length: later moves cannot change any
+    metric (every picture is already at the base).
+    """
+    at: dict[str, dict[int, Point]] = {u: {} for u in mission.uavs}
+    taken: dict[str, int] = {}
+    received: dict[str, int] = {}
+    for sym in symbols:
+        if sym.match("h", 2) and sym.arguments[0].match("at", 2):
+            fluent, step = sym.arguments
+            uav = symbol_name(fluent.arguments[0])
+            at[uav][symbol_int(step)] = symbol_point(fluent.arguments[1])
+        elif sym.match("taken", 2):
+            taken[symbol_name(sym.arguments[0])] = symbol_int(sym.arguments[1])
+        elif sym.match("received", 2):
+            received[symbol_name(sym.arguments[0])] = symbol_int(sym.arguments[1])
+    targets = {t: TargetMetrics(taken.get(t), received.get(t)) for t in mission.targets}
+    length = max(received.values(), default=0) if len(received) == len(targets) else None
+    end = length if length is not None else max((max(s) for s in at.values() if s), default=0)
+    paths = {u: tuple(at[u][s] for s in range(end + 1)) for u in mission.uavs}
+    return Plan(
+        mission=mission.name,
+        strategy=program.strategy,
+        optimal=optimal,
+        paths=paths,
+        metrics=Metrics(targets=targets, length=length),
+        objectives=tuple(program.objectives),
+    )
+
+
+def _no_plan(
+    mission: Mission, program: Program, stats: SolveStats, time_limit: float | None
+) -> NoPlan:
+    """Explain a failed search: what the front end's lint and the compiler's bound can tell."""
+    if stats.timed_out:
+        return NoPlan(
+            f"no plan found within the time limit of {time_limit:g} s "
+            f"(searched horizons 0..{stats.horizon})",
+            stats=stats,
+            suggestion="raise --time-limit",
+        )
+    causes = list(_lint_causes(mission))
+    bound = program.length_bound
+    suggestion = "raise the horizon, add relays or waypoints, or use more UAVs"
+    if bound is None and not causes:
+        causes.append("a target cannot be reached by any UAV through neighbour pairs")
+    elif bound is not None and bound > mission.horizon:
+        causes.append(
+            f"under strategy {program.strategy}, every plan needs at least {bound} steps"
+        )
+        suggestion = f"raise the horizon to at least {bound}"
+    return NoPlan(
+        f"no plan reaches the goal within horizon {mission.horizon}",
+        stats=stats,
+        causes=causes,
+        suggestion=suggestion,
+    )
+
+
+def _lint_causes(mission: Mission) -> list[str]:
+    """W101 (unreachable target) and W104 (undeliverable picture) from the front end's lint."""
+    try:
+        from uavdsl.checks.lint import lint
+    except ImportError:
+        return []
+    try:
+        diagnostics = lint(mission)
+    except Exception:  # a lint failure must not hide the planner's own answer
+        return []
+    return [f"{d.code} {d.message}" for d in diagnostics if d.code in ("W101", "W104")]
