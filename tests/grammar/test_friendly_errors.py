@@ -250,6 +250,8 @@ def test_missing_mission_name() -> None:
 
 
 _LARK_WORDS = re.compile(r"\$END|__ANON|\b(NAME|INT|STRING|LPAR|RPAR|COMMA|_NL|DASHES)\b")
+_LARK_INTERNALS = re.compile(r"\$END|__ANON|\b(LPAR|RPAR|COMMA|_NL|DASHES)\b")
+"""Help lines may show statement shapes (`uav NAME at PLACE`), never Lark internals."""
 
 
 @pytest.mark.parametrize(
@@ -260,7 +262,7 @@ _LARK_WORDS = re.compile(r"\$END|__ANON|\b(NAME|INT|STRING|LPAR|RPAR|COMMA|_NL|D
 def test_no_message_shows_lark_terminal_names(text: str) -> None:
     d = error_of(HEAD + text)
     assert not _LARK_WORDS.search(d.message), d.message
-    assert not _LARK_WORDS.search(d.help or ""), d.help
+    assert not _LARK_INTERNALS.search(d.help or ""), d.help
 
 
 def test_every_example_of_a_mistake_is_matched_to_its_own_label() -> None:

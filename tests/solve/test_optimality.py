@@ -138,7 +138,9 @@ def _random_missions(draw: st.DrawFn) -> Mission:
 
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(_random_missions(), st.sampled_from(STRATEGIES))
-def test_planner_matches_exhaustive_on_random_tiny_missions(mission: Mission, strategy: str) -> None:
+def test_planner_matches_exhaustive_on_random_tiny_missions(
+    mission: Mission, strategy: str
+) -> None:
     expected = best_metrics(mission, model=strategy)
     if expected is None:
         with pytest.raises(NoPlan, match="no plan reaches the goal within horizon 5"):

@@ -117,8 +117,10 @@ def _discover(paths: Iterable[str | os.PathLike[str]]) -> tuple[list[str], list[
             found.append(path)
         else:
             problems.append(PathProblem(path, "not a regular file or a directory"))
-    unique = list(dict.fromkeys(found))
-    return unique, problems
+    unique: dict[str, str] = {}
+    for path in found:  # the same file named twice (``a.mission``, ``./a.mission``) once
+        unique.setdefault(_real(path), path)
+    return list(unique.values()), problems
 
 
 def _real(path: str) -> str:
@@ -157,7 +159,7 @@ def _roots(loads: Sequence[LoadedMission]) -> list[LoadedMission]:
 
 def _report(loaded: LoadedMission, with_lint: bool) -> FileReport:
     result: CheckResult = check(loaded)
-    diags = result.diagnostics
+    diags = result.diagnostics if with_lint else result.errors
     if with_lint and result.mission is not None:
         diags = sort_diagnostics([*diags, *lint_mission(result.mission)])
     files = tuple(dict.fromkeys([loaded.root, *loaded.sources]))
@@ -182,6 +184,8 @@ def _unreadable_root(loaded: LoadedMission) -> Diagnostic | None:
 
 def analyze(paths: Iterable[str | os.PathLike[str]], *, lint: bool = False) -> Report:
     """Load, check and (with ``lint``) lint every mission under ``paths``.
+
+    Without ``lint`` only errors are reported (whatever stage found them).
 
     Never raises for problems in the input: unusable paths become
     :class:`PathProblem` entries, problems in files become diagnostics.

@@ -60,6 +60,38 @@ limits, `E9xx` inputs of `uavdsl render` other than the mission, `W1xx` lint.
 - `sarif`: a SARIF 2.1.0 log with one run; `tool.driver.rules` lists every
   code below, and each result's `ruleIndex` points into it.
 
+## Decisions where the spec is silent
+
+- **Order and repeats.** Diagnostics are sorted by file, line, column, code and
+  message; an identical diagnostic reached twice (a fragment included by two
+  checked files) is listed once.
+- **No cascades.** When reading or parsing fails (any `E0xx` error), the
+  semantic checks are skipped: they would only report consequences of the
+  missing statements. A place given as a coordinate is checked against the
+  locations only when every lattice is valid.
+- **Names.** A name may be used before the line that declares it. Objects may
+  be placed at the name of another base, relay, target or waypoint (chains are
+  followed; cycles are E402), never at a UAV's name: a UAV's start is not a
+  fixed location (E401).
+- **`mission`.** It must be the first statement of the file that is checked;
+  a `mission` line in an included file is a repetition (E206). A fragment
+  meant only for `include` has none and is checked through its includers.
+- **Lattices.** Bounds are inclusive and the end must be reachable from the
+  start by whole steps in both axes (E302), rather than silently truncated.
+  Lattice points and named objects at the same coordinates are one location.
+- **`optimize` with one objective** puts the other one after it.
+- **Events.** Events at the same step take effect in source order. A `repair`
+  or `unblock` needs a matching `fail` or `block` at a strictly earlier step
+  (E502, an error: the timeline contradicts itself); events that merely change
+  nothing are warning W106.
+- **Lint and strategies.** W104 reasons about the real, network-aware world
+  (spec section 3), in which every plan is executed; a plan made under the
+  `optimistic` strategy may predict success where W104 warns, and it would
+  fail in execution.
+- **Spans.** Diagnostics about an object point at its name in its
+  declaration (`Mission.spans` holds those spans for later stages); the ones
+  about an event point at the whole event statement.
+
 ## Index
 
 """

@@ -11,7 +11,7 @@ plan exists (:func:`earliest_arrival`, :func:`delivery_lower_bound`).
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 
 from uavdsl.checks.events import event_issues
@@ -41,30 +41,51 @@ def earliest_arrival(mission: Mission, sources: Iterable[Point]) -> dict[Point, 
         if s not in dist:
             dist[s] = 0
             queue.append(s)
+    pop, push = queue.popleft, queue.append
     while queue:
-        p = queue.popleft()
+        p = pop()
         d = dist[p] + 1
         for q in neighbours[p]:
             if q not in dist:
                 dist[q] = d
-                queue.append(q)
+                push(q)
     return dist
 
 
-class _Buckets:
-    """Points bucketed in square cells one radio range wide, for 'anything within r?' queries."""
+class _Nearby:
+    """'Which of these points lie within ``radius`` of p?' in time independent of their number.
+
+    With a small radius the integer offsets within it are tried against a set of
+    the points; with a large one (more offsets than points) the points are
+    bucketed in square cells one radius wide and the 3 x 3 cells around p are
+    scanned. Either way the cost per query does not grow with the mission.
+    """
 
     def __init__(self, points: Iterable[Point], radius: int) -> None:
-        self.radius = radius
+        self.points = set(points)
         self.r2 = radius * radius
         self.cell = max(radius, 1)
+        self.offsets: list[Point] | None = None
         self.grid: dict[Point, list[Point]] = {}
-        for p in points:
-            self.grid.setdefault((p[0] // self.cell, p[1] // self.cell), []).append(p)
+        if (2 * radius + 1) ** 2 <= max(len(self.points), 1):
+            span = range(-radius, radius + 1)
+            within = [(dx, dy) for dx in span for dy in span if dx * dx + dy * dy <= self.r2]
+            self.offsets = sorted(within, key=lambda d: (d[0] * d[0] + d[1] * d[1], d))
+        else:
+            for p in self.points:
+                self.grid.setdefault((p[0] // self.cell, p[1] // self.cell), []).append(p)
 
-    def near(self, p: Point) -> Iterable[Point]:
-        """The bucketed points within the radius of ``p``."""
-        cx, cy = p[0] // self.cell, p[1] // self.cell
+    def near(self, p: Point) -> Iterator[Point]:
+        """The points within the radius of ``p`` (nearest first when offsets are used)."""
+        x, y = p
+        if self.offsets is not None:
+            points = self.points
+            for dx, dy in self.offsets:
+                q = (x + dx, y + dy)
+                if q in points:
+                    yield q
+            return
+        cx, cy = x // self.cell, y // self.cell
         for gx in (cx - 1, cx, cx + 1):
             for gy in (cy - 1, cy, cy + 1):
                 for q in self.grid.get((gx, gy), ()):
@@ -72,7 +93,7 @@ class _Buckets:
                         yield q
 
     def any_near(self, p: Point) -> bool:
-        return next(iter(self.near(p)), None) is not None
+        return next(self.near(p), None) is not None
 
 
 def _fixed_components(mission: Mission) -> dict[str, int]:
@@ -81,17 +102,16 @@ def _fixed_components(mission: Mission) -> dict[str, int]:
     at: dict[Point, list[str]] = {}
     for n in nodes:
         at.setdefault(mission.position[n], []).append(n)
-    buckets = _Buckets(at, mission.radio_range)
+    nearby = _Nearby(at, mission.radio_range)
     component: dict[str, int] = {}
-    for start in nodes:
+    for cid, start in enumerate(nodes):
         if start in component:
             continue
-        cid = len(component)
         component[start] = cid
         stack = [start]
         while stack:
             n = stack.pop()
-            for q in buckets.near(mission.position[n]):
+            for q in nearby.near(mission.position[n]):
                 for m in at[q]:
                     if m not in component:
                         component[m] = cid
@@ -108,9 +128,9 @@ def base_contact_locations(mission: Mission) -> frozenset[Point]:
     """
     component = _fixed_components(mission)
     home = component[mission.base]
-    nodes = [mission.position[n] for n, c in component.items() if c == home]
-    buckets = _Buckets(nodes, mission.radio_range)
-    return frozenset(p for p in mission.locations if buckets.any_near(p))
+    nodes = {mission.position[n] for n, c in component.items() if c == home}
+    nearby = _Nearby(mission.locations, mission.radio_range)
+    return frozenset(q for p in nodes for q in nearby.near(p))
 
 
 @dataclass(frozen=True)
@@ -127,7 +147,9 @@ class DeliveryBounds:
     received: Mapping[str, int]
 
 
-def delivery_bounds(mission: Mission) -> DeliveryBounds:
+def delivery_bounds(
+    mission: Mission, from_starts: Mapping[Point, int] | None = None
+) -> DeliveryBounds:
     """Sound lower bounds on ``taken(t)`` and ``received(t)``; see :class:`DeliveryBounds`.
 
     At the step the base first has a picture, some UAV stands within radio range
@@ -135,9 +157,10 @@ def delivery_bounds(mission: Mission) -> DeliveryBounds:
     ``received(t) >= max(taken(t), e)`` with ``e`` the earliest step a UAV can
     stand at such a location. With a single UAV, that UAV must also fly from
     the target into that range, which adds the distance from the target to it.
+    ``from_starts`` is :func:`earliest_arrival` from the UAV starts, if known.
     """
-    starts = [mission.position[u] for u in mission.uavs]
-    from_starts = earliest_arrival(mission, starts)
+    if from_starts is None:
+        from_starts = earliest_arrival(mission, [mission.position[u] for u in mission.uavs])
     contact = base_contact_locations(mission)
     reach_contact = [from_starts[p] for p in contact if p in from_starts]
     earliest_contact = min(reach_contact) if reach_contact else None
@@ -180,7 +203,7 @@ def lint(mission: Mission) -> list[Diagnostic]:
     found += _unreachable_targets(mission, reachable)
     found += _isolated_relays(mission, reachable)
     found += _colocated(mission)
-    found += _undeliverable(mission)
+    found += _undeliverable(mission, reachable)
     found += _unused_waypoints(mission, reachable)
     found += _idle_events(mission)
     return sorted(found, key=Diagnostic.sort_key)
@@ -201,10 +224,10 @@ def _unreachable_targets(mission: Mission, reachable: Mapping[Point, int]) -> li
 
 def _isolated_relays(mission: Mission, reachable: Mapping[Point, int]) -> list[Diagnostic]:
     component = _fixed_components(mission)
-    buckets = _Buckets(reachable, mission.radio_range)
+    nearby = _Nearby(reachable, mission.radio_range)
     useful: set[int] = set()
     for n, c in component.items():
-        if c not in useful and buckets.any_near(mission.position[n]):
+        if c not in useful and nearby.any_near(mission.position[n]):
             useful.add(c)
     return [
         _warn(
@@ -245,8 +268,8 @@ def _colocated(mission: Mission) -> list[Diagnostic]:
     return found
 
 
-def _undeliverable(mission: Mission) -> list[Diagnostic]:
-    bounds = delivery_bounds(mission)
+def _undeliverable(mission: Mission, reachable: Mapping[Point, int]) -> list[Diagnostic]:
+    bounds = delivery_bounds(mission, reachable)
     found = []
     for t in mission.targets:
         if t not in bounds.taken:

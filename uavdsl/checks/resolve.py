@@ -97,10 +97,49 @@ def sort_diagnostics(diags: Iterable[Diagnostic]) -> tuple[Diagnostic, ...]:
     return tuple(sorted(unique, key=Diagnostic.sort_key))
 
 
+_SUGGEST_EXHAUSTIVE = 2_000
+"""Up to this many candidates, every one is compared by edit distance."""
+
+
+def _edit_distance(a: str, b: str, limit: int) -> int:
+    """Levenshtein distance with adjacent transpositions (``bh`` -> ``hb`` costs 1).
+
+    Gives up with ``limit + 1`` as soon as the distance must exceed ``limit``.
+    """
+    prev2: list[int] = []
+    prev = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        cur = [i]
+        for j, cb in enumerate(b, 1):
+            cost = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (ca != cb))
+            if i > 1 and j > 1 and ca == b[j - 2] and a[i - 2] == cb:
+                cost = min(cost, prev2[j - 2] + 1)
+            cur.append(cost)
+        if min(cur) > limit:
+            return limit + 1
+        prev2, prev = prev, cur
+    return prev[-1]
+
+
 def suggest(word: str, candidates: Iterable[str]) -> str | None:
-    """The closest candidate to ``word``, as a help line, or None if nothing is close."""
-    close = difflib.get_close_matches(word, sorted(set(candidates)), n=1, cutoff=0.6)
-    return f"did you mean `{close[0]}`?" if close else None
+    """The closest candidate to ``word``, as a help line, or None if nothing is close.
+
+    Close means at most one edit per three characters (at least one edit), or
+    what :func:`difflib.get_close_matches` finds; ties go to the first in sorted order.
+    """
+    pool = sorted(set(candidates))
+    best: tuple[int, str] | None = None
+    if len(pool) <= _SUGGEST_EXHAUSTIVE:
+        allowed = max(1, len(word) // 3)
+        for c in pool:
+            if abs(len(c) - len(word)) <= allowed:
+                d = _edit_distance(word, c, allowed)
+                if d <= allowed and (best is None or d < best[0]):
+                    best = (d, c)
+    if best is None:
+        close = difflib.get_close_matches(word, pool, n=1, cutoff=0.6)
+        best = (0, close[0]) if close else None
+    return f"did you mean `{best[1]}`?" if best else None
 
 
 def _label(p: Point) -> str:
@@ -128,6 +167,7 @@ class _Checker:
     locations: set[Point] = field(default_factory=set)
     locations_known: bool = True
     """False when a lattice could not be built: coordinate places are then not checked."""
+    suggestions_left: int = 20
 
     # -- reporting -----------------------------------------------------------------
 
@@ -375,11 +415,14 @@ class _Checker:
     # -- places: E102, E401, E402 ----------------------------------------------------
 
     def _unknown(self, name: Name) -> None:
+        # Suggestions cost a scan of the declared names; a file with thousands of
+        # unknown names gets them for the first few only.
+        self.suggestions_left -= 1
         self.error(
             "E102",
             f"unknown name `{name.value}`",
             name.span,
-            help=suggest(name.value, self.decls),
+            help=suggest(name.value, self.decls) if self.suggestions_left >= 0 else None,
         )
 
     def _resolve_objects(self) -> None:

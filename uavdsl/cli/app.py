@@ -41,3 +41,6 @@ def main() -> None:
 # each module owned by one capability (lint/validate, compile/plan/check, simulate, render).
 import uavdsl.cli.check  # noqa: E402,F401  (uavdsl check)
 import uavdsl.cli.lint  # noqa: E402,F401  (uavdsl validate, uavdsl lint)
+import uavdsl.cli.render  # noqa: E402,F401  (uavdsl render)
+import uavdsl.cli.plan  # noqa: E402,F401  (uavdsl compile, uavdsl plan)
+import uavdsl.cli.simulate  # noqa: E402,F401  (uavdsl simulate)

@@ -33,7 +33,7 @@ class OutputFormat(enum.StrEnum):
 PathsArg = Annotated[
     list[str],
     typer.Argument(
-        metavar="PATH...", help="Mission files, or directories searched recursively for *.mission."
+        metavar="PATH", help="Mission files, or directories searched recursively for *.mission."
     ),
 ]
 FormatOpt = Annotated[

@@ -551,7 +551,7 @@ def _unexpected_character(error: UnexpectedCharacters, text: str, path: str) -> 
         length = len(text[error.pos_in_stream : end].rstrip("\r"))
         return Diagnostic(
             "E019",
-            "unterminated string: the closing `\"` is missing",
+            'unterminated string: the closing `"` is missing',
             Span(path, line, column, line, column + max(length, 1)),
             help='a string ends on its own line with `"`',
         )

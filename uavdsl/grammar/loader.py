@@ -217,9 +217,7 @@ class _Loader:
             self.report("E024", f"cannot read `{shown}`: {_reason(error)}", where)
             return None
         if len(data) > limits.MAX_FILE_BYTES:  # the file grew after stat
-            self.report(
-                "E004", f"`{shown}` is larger than {limits.MAX_FILE_BYTES} bytes", where
-            )
+            self.report("E004", f"`{shown}` is larger than {limits.MAX_FILE_BYTES} bytes", where)
             return None
         text, problem = decode_source(data, shown)
         if text is not None:
@@ -294,8 +292,7 @@ class _Loader:
         if not _inside(child_real, self.tree):
             self.report(
                 "E022",
-                f"`{target}` is outside the mission's directory "
-                f"`{display_path(self.tree) or '.'}`",
+                f"`{target}` is outside the mission's directory `{display_path(self.tree) or '.'}`",
                 where,
                 help="included files must live in the root mission file's directory or below it",
             )
@@ -337,7 +334,9 @@ class _Loader:
         self.expanded.add(child_real)
         self.file_count += 1
         statements = self.parse_text(text, child_shown, is_root=False)
-        return self.expand(statements, child_shown, child_logical, [*stack, (child_real, child_shown)])
+        return self.expand(
+            statements, child_shown, child_logical, [*stack, (child_real, child_shown)]
+        )
 
     def name_of(self, real: str, logical: str) -> str:
         """One display name per real file: the first logical path it was reached by."""

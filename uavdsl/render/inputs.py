@@ -39,16 +39,22 @@ def _read_text(path: str | os.PathLike[str], code: str, limit: int) -> str:
     try:
         size = Path(name).stat().st_size
         if size > limit:
-            raise InputError([Diagnostic(code, f"file too large ({size} bytes > {limit})", Span.point(name))])
+            raise InputError(
+                [Diagnostic(code, f"file too large ({size} bytes > {limit})", Span.point(name))]
+            )
         data = Path(name).read_bytes()
     except OSError as exc:
-        raise InputError([Diagnostic(code, f"cannot read: {exc.strerror or exc}", Span.point(name))]) from None
+        raise InputError(
+            [Diagnostic(code, f"cannot read: {exc.strerror or exc}", Span.point(name))]
+        ) from None
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:
         line = data.count(b"\n", 0, exc.start) + 1
         column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
-        raise InputError([Diagnostic(code, "not UTF-8 text", Span.point(name, line, column))]) from None
+        raise InputError(
+            [Diagnostic(code, "not UTF-8 text", Span.point(name, line, column))]
+        ) from None
 
 
 def read_plan(path: str | os.PathLike[str]) -> Plan:
@@ -57,19 +63,21 @@ def read_plan(path: str | os.PathLike[str]) -> Plan:
     text = _read_text(name, BAD_PLAN, MAX_FILE_BYTES)
 
     def fail(message: str, line: int = 1, column: int = 1) -> InputError:
-        return InputError([Diagnostic(BAD_PLAN, message, Span.point(name, line, column))], {name: text})
+        return InputError(
+            [Diagnostic(BAD_PLAN, message, Span.point(name, line, column))], {name: text}
+        )
 
     try:
-        if text.lstrip().startswith(("{", "[")):
-            data = json.loads(text)
-        else:
-            data = yaml.safe_load(text)
+        is_json = text.lstrip().startswith(("{", "["))
+        data = json.loads(text) if is_json else yaml.safe_load(text)
     except json.JSONDecodeError as exc:
         raise fail(f"not valid JSON: {exc.msg}", exc.lineno, exc.colno) from None
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line, column = (mark.line + 1, mark.column + 1) if mark else (1, 1)
-        raise fail(f"not valid YAML: {getattr(exc, 'problem', None) or exc}", line, column) from None
+        raise fail(
+            f"not valid YAML: {getattr(exc, 'problem', None) or exc}", line, column
+        ) from None
     try:
         return Plan.from_dict(data)
     except PlanFormatError as exc:
@@ -80,10 +88,22 @@ def plan_problems(plan: Plan, mission: Mission, file: str) -> list[Diagnostic]:
     """Why ``plan`` cannot be drawn over ``mission`` (``E902``); empty when it can."""
     here = Span.point(file)
     if plan.mission != mission.name:
-        return [Diagnostic(PLAN_MISMATCH, f"the plan is for mission {plan.mission!r}, not {mission.name!r}", here)]
+        return [
+            Diagnostic(
+                PLAN_MISMATCH,
+                f"the plan is for mission {plan.mission!r}, not {mission.name!r}",
+                here,
+            )
+        ]
     unknown = sorted(set(plan.paths) - set(mission.uavs))
     if unknown:
-        return [Diagnostic(PLAN_MISMATCH, f"the plan moves UAVs that the mission does not have: {unknown}", here)]
+        return [
+            Diagnostic(
+                PLAN_MISMATCH,
+                f"the plan moves UAVs that the mission does not have: {unknown}",
+                here,
+            )
+        ]
     return []
 
 

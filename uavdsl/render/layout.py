@@ -9,7 +9,7 @@ place things through the same viewport, so they line up exactly.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 from uavdsl.model import Point
@@ -123,12 +123,17 @@ def nice_ticks(low: float, high: float, target: int = 8) -> tuple[int, ...]:
 
 
 def fan_out(
-    at: Mapping[str, Point], order: Sequence[str], radius: float
+    at: Mapping[str, Point],
+    order: Sequence[str],
+    radius: float,
+    occupied: Collection[Point] = (),
 ) -> dict[str, tuple[float, float]]:
     """Pixel offsets that spread UAVs sharing a location around it, so each stays visible.
 
-    A UAV alone gets no offset; ``k`` UAVs at one place sit evenly on a circle
-    of ``radius`` pixels, in ``order`` (declaration order), the first one up-left.
+    ``k`` UAVs at one place sit evenly on a circle of ``radius`` pixels, in
+    ``order`` (declaration order), the first one up-left. A UAV alone gets no
+    offset, unless its location is ``occupied`` by a drawn object (the base, a
+    relay, a target), which it would hide: then it moves up-left.
     """
     groups: dict[Point, list[str]] = {}
     for name in order:
@@ -136,7 +141,7 @@ def fan_out(
             groups.setdefault(at[name], []).append(name)
     offsets: dict[str, tuple[float, float]] = {}
     for names in groups.values():
-        if len(names) == 1:
+        if len(names) == 1 and at[names[0]] not in occupied:
             offsets[names[0]] = (0.0, 0.0)
             continue
         for k, name in enumerate(names):

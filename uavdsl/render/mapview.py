@@ -33,7 +33,14 @@ from uavdsl.render.snapshot import Snapshot
 from uavdsl.render.svg import SVG_NS, SvgWriter, num, points
 from uavdsl.world.network import linked_pairs
 
-__all__ = ["MapStyle", "MapDrawing", "draw_map", "render_map", "fixed_radio_links"]
+__all__ = [
+    "MapStyle",
+    "MapDrawing",
+    "draw_map",
+    "render_map",
+    "fixed_radio_links",
+    "drawn_objects",
+]
 
 FONT = "DejaVu Sans, Verdana, Arial, sans-serif"
 PAD = 16
@@ -83,6 +90,12 @@ def fixed_radio_links(mission: Mission) -> tuple[tuple[str, str], ...]:
     return linked_pairs(mission, {}, up=frozenset((mission.base, *mission.relays)))
 
 
+def drawn_objects(mission: Mission) -> frozenset[Point]:
+    """Locations with a symbol (base, relay, target) that a UAV marker should not hide."""
+    m = mission
+    return frozenset(m.position[n] for n in (m.base, *m.relays, *m.targets))
+
+
 def _clamp(value: float, low: float, high: float) -> float:
     return max(low, min(high, value))
 
@@ -99,6 +112,7 @@ class _Map:
         self.dot = _clamp(vp.scale * 0.07, 0.9, 2.2)
         self.marker = _clamp(vp.scale * 0.22, 4.0, 7.0)
         self.font = 11 if vp.scale >= 6 else 9
+        self.occupied = drawn_objects(mission)
 
     def px(self, p: tuple[float, float]) -> tuple[float, float]:
         return self.vp.px(p)
@@ -141,7 +155,8 @@ class _Map:
     def ranges(self, down: frozenset[str]) -> None:
         m, w = self.mission, self.w
         nodes = (m.base, *m.relays)
-        opacity = 0.045 if len(nodes) <= 20 else 0.02
+        few = len(nodes) <= 20
+        opacity, edge = (0.045, 0.55) if few else (0.02, 0.25)
         w.open("g", class_="ranges", clip_path="url(#plot-clip)")
         for n in nodes:
             colour = DOWN_COLOUR if n in down else RANGE_COLOUR
@@ -156,7 +171,7 @@ class _Map:
                 fill=colour,
                 fill_opacity=opacity,
                 stroke=colour,
-                stroke_opacity=0.55,
+                stroke_opacity=edge,
                 stroke_width=1,
                 stroke_dasharray="5 4",
             )
@@ -353,7 +368,7 @@ class _Map:
 
     def uav_pixels(self, at: Mapping[str, Point]) -> dict[str, tuple[float, float]]:
         """Marker pixels of each UAV, fanned out where several share a location."""
-        offsets = fan_out(at, self.mission.uavs, self.marker * 1.3)
+        offsets = fan_out(at, self.mission.uavs, self.marker * 1.3, self.occupied)
         where = {}
         for u in self.mission.uavs:
             if u in at:

@@ -42,6 +42,8 @@
     return e;
   }
 
+  function orDash(v) { return v === null || v === undefined ? "-" : String(v); }
+
   function fmt(v) { return String(Math.round(v * 100) / 100); }
 
   /* Grid point -> pixel, exactly as uavdsl.render.layout.Viewport.px. */
@@ -220,6 +222,9 @@
       if (ev.place) { what += " to " + placeLabel(ev.place); }
       logEntries.push(entry(rec.step, "world", "event", [what]));
     });
+    rec.refused.forEach(function (what) {
+      logEntries.push(entry(rec.step, "world", "refused", [what], true));
+    });
     Object.keys(rec.agents).forEach(function (u) {
       var a = rec.agents[u];
       if (a.unexpected.length) { logEntries.push(entry(rec.step, u, "unexpected", a.unexpected)); }
@@ -260,7 +265,7 @@
     row(table, ["target", "taken", "received", "staleness"]);
     Object.keys(sum.targets || {}).forEach(function (t) {
       var m = sum.targets[t];
-      row(table, [t, String(m.taken), String(m.received), String(m.staleness)]);
+      row(table, [t, orDash(m.taken), orDash(m.received), orDash(m.staleness)]);
     });
     box.appendChild(table);
   }

@@ -20,7 +20,7 @@ from typing import Any
 
 from uavdsl.model import Mission, Point
 from uavdsl.render.layout import fan_out, uav_colour
-from uavdsl.render.mapview import MapStyle, draw_map
+from uavdsl.render.mapview import MapStyle, draw_map, drawn_objects
 from uavdsl.render.trace import Trace
 
 __all__ = ["render_replay", "embed_json"]
@@ -46,10 +46,11 @@ def _layout(mission: Mission, trace: Trace, style: MapStyle | None) -> tuple[str
     vp = drawing.viewport
     frames = []
     seen: set[Point] = set()
+    occupied = drawn_objects(mission)
     for record in trace.steps:
         at = {u: (e["at"][0], e["at"][1]) for u, e in record["uavs"].items()}
         seen.update(at.values())
-        offsets = fan_out(at, mission.uavs, drawing.marker_radius * 1.3)
+        offsets = fan_out(at, mission.uavs, drawing.marker_radius * 1.3, occupied)
         frame = {}
         for u in mission.uavs:
             x, y = vp.px(at[u])
@@ -85,7 +86,9 @@ def _meta(mission: Mission, trace: Trace) -> str:
     if summary is None:
         parts.append("no summary (simulation interrupted)")
     elif summary.get("success"):
-        parts.append(f"success: length {summary.get('length')}, staleness {summary.get('staleness')}")
+        parts.append(
+            f"success: length {summary.get('length')}, staleness {summary.get('staleness')}"
+        )
     else:
         parts.append("the mission failed")
     return " \u00b7 ".join(parts)

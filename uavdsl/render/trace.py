@@ -54,6 +54,10 @@ class Trace:
 class _Bad(Exception):
     """A format problem inside one line; turned into a located diagnostic by the caller."""
 
+    def __init__(self, message: str, column: int = 1) -> None:
+        super().__init__(message)
+        self.column = column
+
 
 def _need(obj: Mapping[str, Any], key: str, kind: type | tuple[type, ...], where: str) -> Any:
     if key not in obj:
@@ -191,6 +195,7 @@ def _step(obj: Any, expected: int) -> dict[str, Any]:
         "base_pictures": _names(obj.get("base_pictures", []), where + " base_pictures"),
         "received": dict(sorted(received.items())),
         "events": _events(obj.get("events", []), where),
+        "refused": _strings(obj.get("refused", []), where + " refused"),
         "agents": _agents(obj.get("agents", {}), where),
     }
 
@@ -273,7 +278,7 @@ def parse_trace(text: str, file: str) -> Trace:
             try:
                 obj = json.loads(raw)
             except json.JSONDecodeError as exc:
-                raise _Bad(f"not JSON: {exc.msg}") from None
+                raise _Bad(f"not JSON: {exc.msg}", exc.colno) from None
             if summary is not None:
                 raise _Bad("nothing may follow the summary line")
             if header is None:
@@ -284,7 +289,7 @@ def parse_trace(text: str, file: str) -> Trace:
                 steps.append(_step(obj, len(steps)))
                 lines.append(number)
         except _Bad as exc:
-            span = Span(file, number, 1, number, len(raw) + 1)
+            span = Span(file, number, exc.column, number, len(raw) + 1)
             raise MissionError([Diagnostic(BAD_TRACE, str(exc), span)]) from None
     if header is None:
         raise MissionError([Diagnostic(BAD_TRACE, "the trace is empty", Span.point(file))])

@@ -332,9 +332,7 @@ def _no_plan(
     if bound is None and not causes:
         causes.append("a target cannot be reached by any UAV through neighbour pairs")
     elif bound is not None and bound > mission.horizon:
-        causes.append(
-            f"under strategy {program.strategy}, every plan needs at least {bound} steps"
-        )
+        causes.append(f"under strategy {program.strategy}, every plan needs at least {bound} steps")
         suggestion = f"raise the horizon to at least {bound}"
     return NoPlan(
         f"no plan reaches the goal within horizon {mission.horizon}",

@@ -42,6 +42,7 @@ h(down(N),0) :- o(break(N),-1).
 #show h(has(B,T),S) : h(has(B,T),S), base(B).
 #show h(down(U),S) : h(down(U),S), me(U).
 #show received/2.
+#show unfinished/1.
 
 #program step(t).
 
@@ -92,6 +93,11 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 % The agent's own moves: attempted moves are read from the history (did(s));
 % the future ones are its plan (compute_plan chooses them).
 { o(move(U,M),t-1) : move_ok(U,M,t-1) } 1 :- me(U).
+
+% frozen(S) is on from the step of the accepted explanation on (never while
+% explaining): a UAV that moved unpredictably is assumed to stay where it is.
+#external frozen(t-1).
+:- frozen(t-1), wild_move(V,t-1).
 
 #program check(t).
 

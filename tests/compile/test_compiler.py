@@ -1,0 +1,142 @@
+"""The compiler: deterministic, readable instance facts and the right modules per strategy."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import clingo
+import pytest
+
+from tests.support.missions import line_mission, tiny_mission
+from uavdsl.compile import STRATEGIES, compile_mission
+from uavdsl.compile.compiler import twins
+from uavdsl.compile.terms import symbol_name, symbol_point
+
+GOLDEN = Path(__file__).parent / "golden"
+
+
+def _golden_missions():
+    return {
+        "line_relay": line_mission(4, targets={"t1": 4}, relays={"r1": 1}, uavs=("u1", "u2")),
+        "awkward": tiny_mission(
+            base_name="Base",
+            targets={"not": (2, 0)},
+            relays={"_r": (0, 2), "R2": (9, 9)},
+            uavs={"U1": "Base"},
+            locations=[(1, 0), (0, 1)],
+            radio_range=2,
+            move_range=1,
+            horizon=6,
+            objectives=("staleness", "length"),
+        ),
+    }
+
+
+def _facts(text: str) -> list[clingo.Symbol]:
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], text)
+    ctl.ground([("base", [])])
+    return [a.symbol for a in ctl.symbolic_atoms if a.is_fact]
+
+
+@pytest.mark.parametrize("strategy", STRATEGIES)
+@pytest.mark.parametrize("name", ["line_relay", "awkward"])
+def test_instance_facts_match_golden_file(name: str, strategy: str) -> None:
+    facts = compile_mission(_golden_missions()[name], strategy).facts
+    path = GOLDEN / f"{name}_{strategy}.lp"
+    if os.environ.get("UAVDSL_UPDATE_GOLDEN") == "1":
+        path.write_text(facts, encoding="utf-8")
+    assert path.exists(), f"missing {path}; regenerate with UAVDSL_UPDATE_GOLDEN=1"
+    assert facts == path.read_text(encoding="utf-8")
+
+
+def test_compiling_twice_gives_identical_text() -> None:
+    mission = _golden_missions()["line_relay"]
+    assert compile_mission(mission).facts == compile_mission(mission).facts
+
+
+@pytest.mark.parametrize(
+    ("strategy", "modules"),
+    [
+        ("aware", ("motion.lp", "network.lp", "pictures.lp", "aware.lp", "planning.lp")),
+        ("optimistic", ("motion.lp", "pictures.lp", "optimistic.lp", "planning.lp")),
+        ("unaware", ("motion.lp", "pictures.lp", "unaware.lp", "planning.lp")),
+    ],
+)
+def test_each_strategy_loads_its_own_network_module(strategy: str, modules: tuple) -> None:
+    program = compile_mission(_golden_missions()["line_relay"], strategy)
+    assert program.module_names == modules
+    assert all(p.is_file() for p in program.modules)
+
+
+def test_awkward_names_are_facts_that_map_back() -> None:
+    mission = _golden_missions()["awkward"]
+    facts = _facts(compile_mission(mission, "aware").facts)
+    uavs = {symbol_name(s.arguments[0]) for s in facts if s.match("uav", 1)}
+    targets = {symbol_name(s.arguments[0]) for s in facts if s.match("target", 1)}
+    relays = {symbol_name(s.arguments[0]) for s in facts if s.match("relay", 1)}
+    assert (uavs, targets, relays) == ({"U1"}, {"not"}, {"_r", "R2"})
+    starts = {symbol_point(s.arguments[1]) for s in facts if s.match("start", 2)}
+    assert starts == {(0, 0)}
+
+
+def test_fixed_network_components_are_named_by_first_member() -> None:
+    mission = _golden_missions()["awkward"]
+    facts = _facts(compile_mission(mission, "aware").facts)
+    members = {
+        symbol_name(s.arguments[0]): symbol_name(s.arguments[1])
+        for s in facts
+        if s.match("member", 2)
+    }
+    # Base and _r are 2 apart (radio range 2): one component; R2 is far away.
+    assert members == {"Base": "Base", "_r": "Base", "R2": "R2"}
+    covers = {
+        (symbol_name(s.arguments[0]), symbol_point(s.arguments[1]))
+        for s in facts
+        if s.match("covers", 2)
+    }
+    assert covers == {("Base", p) for p in mission.locations if p != (9, 9)} | {("R2", (9, 9))}
+
+
+def test_radio_facts_only_for_the_aware_strategy() -> None:
+    mission = _golden_missions()["line_relay"]
+    assert "in_range(" in compile_mission(mission, "aware").facts
+    for strategy in ("optimistic", "unaware"):
+        assert "in_range(" not in compile_mission(mission, strategy).facts
+
+
+@pytest.mark.parametrize(("strategy", "bound"), [("aware", 4), ("optimistic", 4), ("unaware", 8)])
+def test_length_bound_from_shortest_paths(strategy: str, bound: int) -> None:
+    program = compile_mission(_golden_missions()["line_relay"], strategy)
+    assert program.length_bound == bound
+    assert f"length_bound({bound})." in program.facts
+
+
+def test_unreachable_target_has_no_bound_and_fails_every_horizon() -> None:
+    mission = tiny_mission(targets={"t1": (9, 9)}, uavs={"u1": "hb"}, move_range=1, horizon=5)
+    program = compile_mission(mission)
+    assert program.length_bound is None
+    assert "length_bound(6)." in program.facts
+
+
+def test_twins_are_consecutive_uavs_with_the_same_start() -> None:
+    mission = tiny_mission(
+        targets={"t1": (1, 0)},
+        uavs={"a": "hb", "b": (1, 0), "c": "hb", "d": "hb"},
+        move_range=1,
+    )
+    assert twins(mission) == [("a", "c"), ("c", "d")]
+
+
+def test_staleness_first_runs_every_horizon_in_plain_clingo() -> None:
+    facts = compile_mission(_golden_missions()["awkward"]).facts
+    assert "#const imax=7." in facts and "#const imin=7." in facts
+
+
+def test_source_path_in_header_cannot_break_out_of_the_comment() -> None:
+    from dataclasses import replace
+
+    mission = replace(_golden_missions()["line_relay"], source="evil\nrelay(x).")
+    text = compile_mission(mission).facts
+    assert "relay(x)." not in text.splitlines()

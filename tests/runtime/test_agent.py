@@ -1,0 +1,164 @@
+"""The agents: isolated from the ground truth by construction; the four reasoning functions."""
+
+from __future__ import annotations
+
+import ast
+import gc
+from pathlib import Path
+
+import uavdsl.runtime.agent as agent_module
+import uavdsl.runtime.reasoning as reasoning_module
+from tests.support.missions import tiny_mission
+from uavdsl.model import Event
+from uavdsl.plan import Metrics, Plan
+from uavdsl.runtime.agent import Agent, brief
+from uavdsl.runtime.reasoning import Reasoner
+from uavdsl.runtime.world import GroundTruth, WorldState
+
+
+def _imports(module) -> set[str]:
+    tree = ast.parse(Path(module.__file__).read_text())
+    found = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.module:
+            found.add(node.module)
+        elif isinstance(node, ast.Import):
+            found.update(a.name for a in node.names)
+    return found
+
+
+def test_the_agent_modules_never_import_the_world():
+    for module in (agent_module, reasoning_module):
+        assert "uavdsl.runtime.world" not in _imports(module)
+        assert "uavdsl.runtime.simulation" not in _imports(module)
+
+
+def _line_mission(events=()):
+    return tiny_mission(
+        targets={"t1": (6, 0)},
+        relays={"r1": (3, 0)},
+        uavs={"u1": "hb"},
+        locations=[(x, 0) for x in range(7)],
+        radio_range=3,
+        move_range=1,
+        horizon=12,
+        events=events,
+    )
+
+
+def _plan(mission, paths, length):
+    return Plan(mission.name, "aware", True, paths, Metrics({}, length))
+
+
+def _reachable(root, depth=6):
+    """Every object reachable from ``root`` through references (bounded depth)."""
+    seen, frontier = {id(root): root}, [root]
+    for _ in range(depth):
+        nxt = []
+        for obj in frontier:
+            for ref in gc.get_referents(obj):
+                if id(ref) not in seen and not isinstance(ref, type):
+                    seen[id(ref)] = ref
+                    nxt.append(ref)
+        frontier = nxt
+    return seen.values()
+
+
+def test_the_briefing_has_no_events_and_no_mutable_mappings():
+    m = _line_mission([Event(2, "fail", ("r1",))])
+    b = brief(m, _plan(m, {"u1": tuple((x, 0) for x in range(7))}, 6), "u1")
+    assert b.mission.events == ()
+    assert not isinstance(b.mission.position, dict)
+    assert not isinstance(b.mission_plan, dict)
+
+
+def test_an_agent_holds_no_reference_to_the_ground_truth():
+    m = _line_mission([Event(2, "fail", ("r1",))])
+    world = GroundTruth(m)
+    agent = Agent(brief(m, _plan(m, {"u1": tuple((x, 0) for x in range(7))}, 6), "u1"))
+    for _ in range(3):
+        d = agent.decide(world.observe("u1"))
+        world.advance({"u1": d.move_to})
+    reached = list(_reachable(agent))
+    assert not any(isinstance(o, GroundTruth | WorldState) for o in reached)
+    assert all(o is not m for o in reached)  # not even the mission with its events
+
+
+def test_an_unexpected_loss_of_contact_is_explained_by_the_relay_breaking():
+    m = _line_mission([Event(2, "fail", ("r1",))])
+    path = tuple((x, 0) for x in range(7))
+    world = GroundTruth(m)
+    agent = Agent(brief(m, _plan(m, {"u1": path}, 6), "u1"))
+    decisions = []
+    for _ in range(4):
+        d = agent.decide(world.observe("u1"))
+        decisions.append(d)
+        world.advance({"u1": d.move_to})
+    assert decisions[2].unexpected == ("obs(in_contact(u1,r1),false,2)",)
+    assert decisions[2].explanation == ("break(r1)",)
+    assert decisions[2].replanned
+    # The new plan comes back within radio range of the base: (3, 0) or nearer.
+    assert min(x for x, _ in decisions[2].plan[1:]) <= 3 and max(x for x, _ in decisions[2].plan) == 6
+
+
+def test_nothing_unexpected_means_no_explanation_and_the_plan_is_followed():
+    m = _line_mission()
+    path = tuple((x, 0) for x in range(7))
+    world = GroundTruth(m)
+    agent = Agent(brief(m, _plan(m, {"u1": path}, 6), "u1"))
+    for s in range(7):
+        d = agent.decide(world.observe("u1"))
+        assert not d.unexpected and d.explanation is None and not d.replanned
+        assert d.move_to == path[min(s + 1, 6)]
+        world.advance({"u1": d.move_to})
+    assert agent.report().explanations == ()
+
+
+def test_goal_achieved_only_when_the_base_has_every_picture():
+    m = _line_mission()
+    path = tuple((x, 0) for x in range(7))
+    world = GroundTruth(m)
+    r = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path})
+    for s in range(7):
+        r.observe(world.observe("u1"))
+        assert r.goal_achieved(s) == (s == 6)
+        r.record(s, path[s + 1] if s < 6 else None)
+        world.advance({"u1": path[min(s + 1, 6)]})
+
+
+def _two_uavs(events):
+    """u2 flies east along the line; u1 stays at the base and watches (sensing range 1)."""
+    return tiny_mission(
+        targets={"t1": (4, 0)},
+        uavs={"u1": "hb", "u2": "hb"},
+        locations=[(x, 0) for x in range(5)],
+        radio_range=1,
+        move_range=1,
+        sensing_range=1,
+        horizon=8,
+        events=events,
+    )
+
+
+def _watch(mission, steps):
+    plan_paths = {"u1": ((0, 0),), "u2": tuple((x, 0) for x in range(5))}
+    world = GroundTruth(mission)
+    agent = Agent(brief(mission, _plan(mission, plan_paths, None), "u1"))
+    out = []
+    for s in range(steps):
+        d = agent.decide(world.observe("u1"))
+        out.append(d)
+        world.advance({"u1": d.move_to, "u2": plan_paths["u2"][min(s + 1, 4)]})
+    return out
+
+
+def test_a_uav_that_stopped_is_preferred_to_one_that_moved_unpredictably():
+    decisions = _watch(_two_uavs([Event(0, "abort", ("u2",))]), 2)
+    # u2 should have been at (1, 0) at step 1, next to u1: it is still at the base.
+    assert decisions[1].explanation == ("aborted(u2)",)
+
+
+def test_a_uav_seen_where_the_plan_never_takes_it_moved_unpredictably():
+    decisions = _watch(_two_uavs([Event(1, "divert", ("u2",), place=(0, 0))]), 3)
+    explained = [d.explanation for d in decisions if d.explanation]
+    assert explained and explained[0] == ("unpredictable(u2)",)

@@ -1,0 +1,362 @@
+"""``uavdsl compile`` and ``uavdsl plan``: the ASP program of a mission, and its optimal plan.
+
+Exit codes of ``plan``: 0 a plan was found (a plan that is not proven optimal,
+because the time limit ran out, still exits 0 and says "not proven optimal"),
+1 no plan was found, 2 the planner could not run (a mission file with errors,
+an unreadable file, an output file that cannot be written).
+"""
+
+from __future__ import annotations
+
+import enum
+import json
+import shutil
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+import yaml
+
+from uavdsl.cli.app import app
+from uavdsl.compile import STRATEGIES, compile_mission
+from uavdsl.diagnostics import MissionError
+from uavdsl.model import Mission
+from uavdsl.plan import Metrics, Plan
+from uavdsl.solve import NoPlan, PlanResult, Progress, plan_mission
+from uavdsl.world import evaluate
+
+__all__ = [
+    "compile_command",
+    "plan_command",
+    "format_plan_text",
+    "format_comparison_text",
+    "comparison_document",
+]
+
+
+class StrategyChoice(enum.StrEnum):
+    AWARE = "aware"
+    OPTIMISTIC = "optimistic"
+    UNAWARE = "unaware"
+    ALL = "all"
+
+
+class PlanFormat(enum.StrEnum):
+    TEXT = "text"
+    JSON = "json"
+    YAML = "yaml"
+
+
+class _CannotRun(Exception):
+    """A reason the command cannot run, already worded for the user."""
+
+
+def _load_mission(path: Path) -> Mission:
+    """The checked mission through the front end; diagnostics become a :class:`_CannotRun`."""
+    from uavdsl.checks import render
+    from uavdsl.checks.api import load_checked
+
+    try:
+        return load_checked(path)
+    except MissionError as exc:
+        sources = getattr(exc, "sources", None)
+        raise _CannotRun(render.text(exc.diagnostics, sources).rstrip("\n")) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise _CannotRun(f"{path}: cannot read the mission: {exc}") from None
+
+
+@app.command("compile")
+def compile_command(
+    mission_file: Annotated[Path, typer.Argument(help="The .mission file.")],
+    output: Annotated[
+        Path | None,
+        typer.Option(
+            "-o",
+            "--output",
+            help="Write instance.lp, the modules and README.txt to this directory.",
+        ),
+    ] = None,
+    strategy: Annotated[
+        StrategyChoice, typer.Option("--strategy", help="Network model to compile for.")
+    ] = StrategyChoice.AWARE,
+) -> None:
+    """Compile a mission to ASP: print the instance facts and the domain modules to load."""
+    if strategy is StrategyChoice.ALL:
+        typer.echo("uavdsl compile: --strategy all is for 'plan'; pick one strategy", err=True)
+        raise typer.Exit(2)
+    try:
+        program = compile_mission(_load_mission(mission_file), strategy.value)
+    except _CannotRun as exc:
+        typer.echo(str(exc), err=True)
+        raise typer.Exit(2) from None
+    if output is None:
+        typer.echo(program.facts, nl=False)
+        typer.echo("% modules (load them with the facts above):")
+        for module in program.modules:
+            typer.echo(f"%   {module}")
+        return
+    command = program.clingo_command(str(output))
+    try:
+        output.mkdir(parents=True, exist_ok=True)
+        (output / "instance.lp").write_text(program.facts, encoding="utf-8")
+        for module in program.modules:
+            shutil.copyfile(module, output / module.name)
+        (output / "README.txt").write_text(_readme(program.mission, program.strategy, command))
+    except OSError as exc:
+        typer.echo(f"{output}: cannot write the program: {exc}", err=True)
+        raise typer.Exit(2) from None
+    typer.echo(f"wrote {output}/instance.lp and {len(program.modules)} modules; run:\n  {command}")
+
+
+def _readme(mission: str, strategy: str, command: str) -> str:
+    return (
+        f"ASP program of mission {mission}, strategy {strategy}, written by uavdsl compile.\n\n"
+        "Reproduce the optimal plan with clingo (5.4 or later; incremental mode):\n\n"
+        f"  {command}\n\n"
+        "The answer shows h(at(U,L),S) (where each UAV is at each step), o(move(U,L),S),\n"
+        "taken/2 and received/2; 'Optimization' lists the objectives by priority.\n"
+        "The encoding is explained in docs/asp.md of the uavdsl project.\n"
+    )
+
+
+def _progress_printer(enabled: bool) -> Callable[[Progress], None] | None:
+    if not enabled:
+        return None
+
+    def show(report: Progress) -> None:
+        cost = f" cost {list(report.cost)}" if report.cost and report.status != "unsat" else ""
+        typer.echo(
+            f"horizon {report.horizon}: {report.status}{cost} ({report.elapsed:.2f}s)", err=True
+        )
+
+    return show
+
+
+@app.command("plan")
+def plan_command(
+    mission_file: Annotated[Path, typer.Argument(help="The .mission file.")],
+    strategy: Annotated[
+        StrategyChoice,
+        typer.Option("--strategy", help="Network model to plan under; 'all' compares them."),
+    ] = StrategyChoice.AWARE,
+    time_limit: Annotated[
+        float | None,
+        typer.Option("--time-limit", min=0.0, help="Seconds per strategy; then the best so far."),
+    ] = None,
+    output_format: Annotated[
+        PlanFormat, typer.Option("--format", help="Output format on stdout.")
+    ] = PlanFormat.TEXT,
+    output: Annotated[
+        Path | None,
+        typer.Option("-o", "--output", help="Write the plan document (.json, .yaml or .yml)."),
+    ] = None,
+    stats: Annotated[
+        bool, typer.Option("--stats", help="Add solver statistics (times vary between runs).")
+    ] = False,
+    progress: Annotated[
+        bool | None,
+        typer.Option(
+            "--progress/--no-progress", help="Report each horizon on stderr (default: on a tty)."
+        ),
+    ] = None,
+) -> None:
+    """Find an optimal plan: minimal mission length, then staleness (or as the mission says).
+
+    Exit 0: plan found (also when not proven optimal); 1: no plan; 2: cannot run.
+    """
+    try:
+        mission = _load_mission(mission_file)
+    except _CannotRun as exc:
+        typer.echo(str(exc), err=True)
+        raise typer.Exit(2) from None
+    show = _progress_printer(sys.stderr.isatty() if progress is None else progress)
+    strategies = STRATEGIES if strategy is StrategyChoice.ALL else (strategy.value,)
+    results: dict[str, PlanResult | NoPlan] = {}
+    for s in strategies:
+        try:
+            results[s] = plan_mission(mission, s, time_limit=time_limit, progress=show)
+        except NoPlan as exc:
+            results[s] = exc
+    if strategy is StrategyChoice.ALL:
+        document = comparison_document(mission, results, stats=stats)
+        text = format_comparison_text(mission, results, stats=stats)
+    else:
+        outcome = results[strategy.value]
+        document = (
+            _plan_document(outcome, stats)
+            if isinstance(outcome, PlanResult)
+            else _no_plan_document(mission, strategy.value, outcome, stats)
+        )
+        text = (
+            format_plan_text(mission, outcome.plan, outcome.stats.to_dict() if stats else None)
+            if isinstance(outcome, PlanResult)
+            else _no_plan_text(strategy.value, outcome)
+        )
+    if output is not None:
+        fmt = _format_for(output, output_format)
+        try:
+            output.write_text(_serialize(document, fmt), encoding="utf-8")
+        except OSError as exc:
+            typer.echo(f"{output}: cannot write the plan: {exc}", err=True)
+            raise typer.Exit(2) from None
+    if output_format is PlanFormat.TEXT:
+        typer.echo(text, nl=False)
+    else:
+        typer.echo(_serialize(document, output_format), nl=False)
+    raise typer.Exit(1 if any(isinstance(r, NoPlan) for r in results.values()) else 0)
+
+
+def _format_for(path: Path, requested: PlanFormat) -> PlanFormat:
+    """The document format of an output file: from its extension, else ``--format``, else JSON."""
+    suffix = path.suffix.lower()
+    if suffix in (".yaml", ".yml"):
+        return PlanFormat.YAML
+    if suffix == ".json":
+        return PlanFormat.JSON
+    return requested if requested is not PlanFormat.TEXT else PlanFormat.JSON
+
+
+def _serialize(document: dict[str, Any], fmt: PlanFormat) -> str:
+    if fmt is PlanFormat.YAML:
+        return yaml.safe_dump(document, sort_keys=False, default_flow_style=None)
+    return json.dumps(document, indent=2) + "\n"
+
+
+def _plan_document(result: PlanResult, stats: bool) -> dict[str, Any]:
+    doc = result.plan.to_dict()
+    if stats:
+        doc.setdefault("extra", {})["stats"] = result.stats.to_dict()
+    return doc
+
+
+def _no_plan_document(mission: Mission, strategy: str, exc: NoPlan, stats: bool) -> dict[str, Any]:
+    doc: dict[str, Any] = {
+        "format": "uavdsl-no-plan/1",
+        "mission": mission.name,
+        "strategy": strategy,
+        "message": exc.message,
+        "timed_out": exc.timed_out,
+        "causes": list(exc.causes),
+        "suggestion": exc.suggestion,
+    }
+    if stats:
+        doc["stats"] = exc.stats.to_dict()
+    return doc
+
+
+def _no_plan_text(strategy: str, exc: NoPlan) -> str:
+    lines = [f"strategy {strategy}: {exc.message}"]
+    lines += [f"  cause: {c}" for c in exc.causes]
+    if exc.suggestion:
+        lines.append(f"  help: {exc.suggestion}")
+    return "\n".join(lines) + "\n"
+
+
+def _table(rows: list[list[str]]) -> list[str]:
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    return ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in rows]
+
+
+def _num(value: int | None) -> str:
+    return "-" if value is None else str(value)
+
+
+def format_plan_text(mission: Mission, plan: Plan, stats: dict[str, Any] | None = None) -> str:
+    """Per-step table (UAV locations by label, who is in contact with the base), then metrics."""
+    evaluation = evaluate(mission, plan.paths, plan.strategy, until=plan.steps, stop_at_goal=False)
+    header = f"mission {mission.name}, strategy {plan.strategy}: {plan.steps} steps"
+    rows = [["step", *mission.uavs, "in contact with base"]]
+    for state in evaluation.states:
+        contacts = [u for u in mission.uavs if u in state.base_contacts]
+        rows.append(
+            [
+                str(state.step),
+                *(mission.place_label(plan.location(u, state.step)) for u in mission.uavs),
+                " ".join(contacts) or "-",
+            ]
+        )
+    lines = [header, "", *_table(rows), ""]
+    lines += _metrics_lines(plan.metrics)
+    lines.append(f"optimal: {'yes' if plan.optimal else 'no (not proven optimal)'}")
+    if stats:
+        lines.append("")
+        lines += [f"{k}: {v}" for k, v in stats.items()]
+    return "\n".join(lines) + "\n"
+
+
+def _metrics_lines(metrics: Metrics) -> list[str]:
+    rows = [["target", "taken", "received", "staleness"]]
+    for t, m in metrics.targets.items():
+        rows.append([t, _num(m.taken), _num(m.received), _num(m.staleness)])
+    return [
+        *_table(rows),
+        "",
+        f"length: {_num(metrics.length) if metrics.success else 'failed'}",
+        f"total staleness: {_num(metrics.staleness)}",
+    ]
+
+
+def _real(mission: Mission, plan: Plan) -> Metrics:
+    """The plan executed in the real world (spec section 4: execution is always ``aware``)."""
+    return evaluate(mission, plan.paths, "aware").metrics
+
+
+def comparison_document(
+    mission: Mission, results: dict[str, PlanResult | NoPlan], *, stats: bool = False
+) -> dict[str, Any]:
+    """``--strategy all`` as a document: each strategy's plan (or why none) and its real metrics."""
+    entries: dict[str, Any] = {}
+    for s, r in results.items():
+        if isinstance(r, PlanResult):
+            entries[s] = {
+                "plan": _plan_document(r, stats),
+                "real": _real(mission, r.plan).to_dict(),
+            }
+        else:
+            entries[s] = {"no_plan": _no_plan_document(mission, s, r, stats)}
+    return {"format": "uavdsl-plan-comparison/1", "mission": mission.name, "strategies": entries}
+
+
+def format_comparison_text(
+    mission: Mission, results: dict[str, PlanResult | NoPlan], *, stats: bool = False
+) -> str:
+    """Side by side: the planner's prediction and the real-world evaluation of each plan."""
+    rows = [
+        [
+            "strategy",
+            "pred. length",
+            "pred. staleness",
+            "real length",
+            "real staleness",
+            "success",
+            "optimal",
+        ]
+    ]
+    notes = []
+    for s, r in results.items():
+        if isinstance(r, NoPlan):
+            rows.append([s, "-", "-", "-", "-", "no plan", "-"])
+            notes.append(f"{s}: {r.message}")
+            continue
+        real = _real(mission, r.plan)
+        pred = r.plan.metrics
+        rows.append(
+            [
+                s,
+                _num(pred.length),
+                _num(pred.staleness),
+                _num(real.length) if real.success else "failed",
+                _num(real.staleness),
+                "yes" if real.success else "no",
+                "yes" if r.plan.optimal else "no",
+            ]
+        )
+        if stats:
+            notes.append(f"{s}: {r.stats.to_dict()}")
+    lines = [f"mission {mission.name}: plans by strategy, executed in the real world", ""]
+    lines += _table(rows)
+    if notes:
+        lines += ["", *notes]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,343 @@
+"""One agent per UAV: the observe-explain-replan loop of spec section 6.
+
+An agent is built from an :class:`AgentBriefing` only: the mission's static
+description (map, radio nodes, ranges -- no events), its UAV's name and the
+mission plan. After that it receives nothing but
+:class:`~uavdsl.runtime.observation.Observation` values. This module does not
+import the simulator's world, and the briefing holds frozen, copied data, so
+an agent cannot read the ground truth by construction.
+
+The loop, one call of :meth:`Agent.decide` per step ``n``::
+
+    H := H + observe(n)
+    if not consistent(H):                 # the paper's unexpected(H)
+        H := explain(H)                   # the minimal exogenous actions
+    if goal_achieved(H): stay, done
+    if H was unexpected: P := compute_plan(G, H, P)
+    A := next_action(P); H := record(H, A)
+
+The consistency check comes before ``goal_achieved`` (the paper checks the
+goal first): with an inconsistent history every conclusion holds, so the goal
+would look achieved. If no plan is found the agent falls back to a safe
+behaviour: it flies a shortest path towards the base's location (its pictures
+then reach the base by radio or on arrival) and stays there.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+from uavdsl.model import Mission, Point
+from uavdsl.plan import Plan
+from uavdsl.runtime.observation import Observation, literal_text
+from uavdsl.runtime.reasoning import CallStats, Explanation, PlanOutcome, Reasoner
+from uavdsl.runtime.routes import shortest_path
+
+__all__ = [
+    "AgentBriefing",
+    "Decision",
+    "ExplanationRecord",
+    "ReplanRecord",
+    "AgentReport",
+    "brief",
+    "Agent",
+    "BlindAgent",
+]
+
+
+@dataclass(frozen=True)
+class AgentBriefing:
+    """What an agent is told before the mission: the static mission, its UAV, the mission plan.
+
+    ``mission`` has no events and read-only copies of its mappings;
+    ``mission_plan`` maps every UAV to its path (a tuple) in a read-only mapping.
+    """
+
+    mission: Mission
+    uav: str
+    mission_plan: Mapping[str, tuple[Point, ...]]
+    predicted_length: int | None = None
+    """The mission length the mission plan promises (``None``: it does not reach the goal)."""
+
+
+def brief(mission: Mission, plan: Plan, uav: str) -> AgentBriefing:
+    """The briefing of ``uav``: ``mission`` without its events (ground truth), ``plan``'s paths."""
+    static = dataclasses.replace(
+        mission,
+        events=(),
+        position=MappingProxyType(dict(mission.position)),
+        spans=MappingProxyType({}),
+    )
+    paths = {u: tuple(plan.paths.get(u, (mission.position[u],))) for u in mission.uavs}
+    return AgentBriefing(static, uav, MappingProxyType(paths), plan.metrics.length)
+
+
+@dataclass(frozen=True)
+class Decision:
+    """What an agent did at one step: its action and anything worth reporting."""
+
+    step: int
+    move_to: Point
+    done: bool = False
+    unexpected: tuple[str, ...] = ()
+    explanation: tuple[str, ...] | None = None
+    replanned: bool = False
+    plan: tuple[Point, ...] | None = None
+    note: str | None = None
+
+    @property
+    def noteworthy(self) -> bool:
+        return bool(self.unexpected or self.explanation is not None or self.replanned or self.note)
+
+
+@dataclass(frozen=True)
+class ExplanationRecord:
+    """An explanation accepted at ``step``, for the report."""
+
+    step: int
+    unexpected: tuple[str, ...]
+    hypotheses: tuple[str, ...]
+    occurrences: tuple[str, ...]
+    cost: int
+    optimal: bool
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "step": self.step,
+            "unexpected": list(self.unexpected),
+            "hypotheses": list(self.hypotheses),
+            "occurrences": list(self.occurrences),
+            "cost": self.cost,
+            "optimal": self.optimal,
+        }
+
+
+@dataclass(frozen=True)
+class ReplanRecord:
+    """A new plan made at ``step``: the agent's path from then on and what it predicts.
+
+    ``fallback`` is set when no plan was found and the safe behaviour was used.
+    """
+
+    step: int
+    path: tuple[Point, ...]
+    received: Mapping[str, int]
+    reaches_goal: bool
+    optimal: bool
+    fallback: bool = False
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "step": self.step,
+            "path": [list(p) for p in self.path],
+            "received": dict(self.received),
+            "reaches_goal": self.reaches_goal,
+            "optimal": self.optimal,
+            "fallback": self.fallback,
+        }
+
+
+@dataclass(frozen=True)
+class AgentReport:
+    """Everything one agent reports after the simulation."""
+
+    uav: str
+    explanations: tuple[ExplanationRecord, ...]
+    plans: tuple[ReplanRecord, ...]
+    notes: tuple[tuple[int, str], ...]
+    done_at: int | None
+    calls: tuple[CallStats, ...] = field(default=(), compare=False)
+    ground_seconds: float = field(default=0.0, compare=False)
+
+    @property
+    def replans(self) -> int:
+        return len(self.plans)
+
+    def to_dict(self) -> dict[str, object]:
+        return {
+            "replans": self.replans,
+            "explanations": [e.to_dict() for e in self.explanations],
+            "plans": [p.to_dict() for p in self.plans],
+            "notes": [{"step": s, "note": n} for s, n in self.notes],
+            "done_at": self.done_at,
+            "timeouts": sum(1 for c in self.calls if c.status.startswith("timeout")),
+        }
+
+
+class BlindAgent:
+    """The baseline the paper argues against: executes the mission plan, never reasons."""
+
+    def __init__(self, briefing: AgentBriefing) -> None:
+        self.uav = briefing.uav
+        self._path = briefing.mission_plan[briefing.uav]
+
+    def decide(self, observation: Observation) -> Decision:
+        n = observation.step
+        nxt = self._path[min(n + 1, len(self._path) - 1)]
+        return Decision(step=n, move_to=nxt)
+
+    def report(self) -> AgentReport:
+        return AgentReport(self.uav, (), (), (), None)
+
+
+class Agent:
+    """A UAV's controller with its local history and its current plan; see the module docstring."""
+
+    def __init__(
+        self,
+        briefing: AgentBriefing,
+        *,
+        time_limit: float = 1.0,
+        seed: int = 0,
+        reuse: bool = True,
+    ) -> None:
+        self.uav = briefing.uav
+        self.mission = briefing.mission
+        self.reasoner = Reasoner(
+            briefing.mission,
+            briefing.uav,
+            briefing.mission_plan,
+            time_limit=time_limit,
+            seed=seed,
+            reuse=reuse,
+        )
+        self._path: dict[int, Point] = dict(enumerate(briefing.mission_plan[briefing.uav]))
+        self._explanations: list[ExplanationRecord] = []
+        self._plans: list[ReplanRecord] = []
+        self._notes: list[tuple[int, str]] = []
+        self._done_at: int | None = None
+        self._goal_step = briefing.predicted_length
+
+    @property
+    def done(self) -> bool:
+        return self._done_at is not None
+
+    def _planned(self, step: int, here: Point) -> Point:
+        last = max(self._path)
+        return self._path.get(step, self._path[last] if step > last else here)
+
+    def _adopt(self, step: int, path: tuple[Point, ...]) -> None:
+        for s in [s for s in self._path if s >= step]:
+            del self._path[s]
+        self._path.update({step + i: p for i, p in enumerate(path)})
+
+    def _fallback(self, obs: Observation) -> tuple[Point, ...]:
+        """The safe behaviour: a shortest path to the base's location, avoiding known blocks."""
+        home = self.mission.position[self.mission.base]
+        blocked = self.reasoner.blocked_pairs
+        route = shortest_path(self.mission.neighbours, obs.at, home.__eq__, blocked)
+        return route if route is not None else (obs.at,)
+
+    def decide(self, observation: Observation) -> Decision:
+        """Run one turn of the loop on the observation of step ``n``; return the action of ``n``."""
+        n, here = observation.step, observation.at
+        if observation.uav != self.uav:
+            raise ValueError(f"agent {self.uav} received {observation.uav}'s observation")
+        if self.done:
+            return Decision(step=n, move_to=here, done=True)
+        r = self.reasoner
+        literals = r.observe(observation)
+        unexpected: tuple[str, ...] = ()
+        explanation: Explanation | None = None
+        notes: list[str] = []
+        future = {s: p for s, p in self._path.items() if s > n}
+        holds = r.plan_holds(n, future, self._goal_step)
+        consistent: bool | None = True
+        if holds is None:
+            notes.append("the reality check timed out; assuming nothing unexpected")
+        elif not holds:
+            consistent = r.consistent(n)
+            if consistent is None:
+                notes.append("the reality check timed out; replanning")
+            elif consistent:
+                notes.append("the plan no longer reaches the goal in any model of the history")
+            else:
+                unexpected = tuple(literal_text(lit, n) for lit in r.expected(n, literals))
+                explanation = r.explain(n)
+                if explanation is None:
+                    r.ignore(n)
+                    notes.append(f"no explanation found; observations of step {n} set aside")
+                else:
+                    r.accept(explanation, n)
+                    self._explanations.append(
+                        ExplanationRecord(
+                            step=n,
+                            unexpected=unexpected,
+                            hypotheses=tuple(h.action for h in explanation.hypotheses),
+                            occurrences=tuple(h.occurrence for h in explanation.hypotheses),
+                            cost=explanation.cost,
+                            optimal=explanation.optimal,
+                        )
+                    )
+        if r.goal_achieved(n):
+            self._done_at = n
+            r.record(n, None)
+            note = "; ".join([*notes, "goal achieved as far as it knows: stays"])
+            self._notes.append((n, note))
+            return Decision(
+                step=n,
+                move_to=here,
+                done=True,
+                unexpected=unexpected,
+                explanation=_texts(explanation),
+                note=note,
+            )
+        replanned = False
+        new_path: tuple[Point, ...] | None = None
+        if holds is False:
+            outcome = r.compute_plan(n)
+            replanned = True
+            if outcome is None:
+                new_path = self._fallback(observation)
+                self._goal_step = None
+                notes.append("no plan found: flying towards the base")
+                self._plans.append(ReplanRecord(n, new_path, {}, False, False, fallback=True))
+            else:
+                new_path = outcome.path
+                self._goal_step = max(outcome.received.values()) if outcome.reaches_goal else None
+                if not outcome.reaches_goal:
+                    notes.append("no plan reaches the goal by the horizon; best effort")
+                self._plans.append(_record(outcome))
+            self._adopt(n, new_path)
+        nxt = self._planned(n + 1, here)
+        r.record(n, nxt if nxt != here else None)
+        note = "; ".join(notes) if notes else None
+        if note:
+            self._notes.append((n, note))
+        return Decision(
+            step=n,
+            move_to=nxt,
+            unexpected=unexpected,
+            explanation=_texts(explanation),
+            replanned=replanned,
+            plan=new_path,
+            note=note,
+        )
+
+    def report(self) -> AgentReport:
+        return AgentReport(
+            uav=self.uav,
+            explanations=tuple(self._explanations),
+            plans=tuple(self._plans),
+            notes=tuple(self._notes),
+            done_at=self._done_at,
+            calls=tuple(self.reasoner.calls),
+            ground_seconds=self.reasoner.ground_seconds,
+        )
+
+
+def _texts(explanation: Explanation | None) -> tuple[str, ...] | None:
+    return None if explanation is None else tuple(h.action for h in explanation.hypotheses)
+
+
+def _record(outcome: PlanOutcome) -> ReplanRecord:
+    return ReplanRecord(
+        step=outcome.step,
+        path=outcome.path,
+        received=outcome.received,
+        reaches_goal=outcome.reaches_goal,
+        optimal=outcome.optimal,
+    )

@@ -1,0 +1,490 @@
+"""An agent's four reasoning functions as calls on one clingo program (spec section 6).
+
+:class:`Reasoner` grounds, once per agent, the planner's domain modules
+(``motion.lp``, ``network.lp``, ``pictures.lp``, ``aware.lp`` from
+:mod:`uavdsl.compile`) with the agent's own module ``asp/agent.lp`` for the whole
+horizon. The history then grows by small program parts: ``observed(s)`` with
+the ``obs/3`` facts of step ``s`` and ``did(s)`` with its ``hpd/2`` fact. Each
+call only switches externals (``explaining/1``, ``accepted/2``, ``goal_check/1``,
+``planning``, ``heed/1``) and solves:
+
+- :meth:`Reasoner.consistent` -- the negation of the paper's ``unexpected``:
+  is the history a model of the domain with the accepted explanation and the
+  others following the mission plan?
+- :meth:`Reasoner.expected` -- what the agent expected to observe at a step
+  (the observations of that step set aside), to name the unexpected ones;
+- :meth:`Reasoner.explain` -- the minimal set of exogenous actions that makes
+  the history consistent again;
+- :meth:`Reasoner.goal_achieved` -- does the base have every picture in every
+  model of the history?
+- :meth:`Reasoner.compute_plan` -- the agent's own moves from now on.
+
+With ``reuse=False`` every call builds and grounds a fresh program with the
+whole history instead; the answers are the same, and ``bench/bench_agents.py``
+measures what reuse saves.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Literal
+
+import clingo
+
+from uavdsl.compile import compile_mission, strategy_modules
+from uavdsl.compile.terms import name_term, point_term, symbol_int, symbol_name, symbol_point
+from uavdsl.model import Mission, Point
+from uavdsl.runtime.observation import Fluent, Observation, ObservedLiteral
+
+__all__ = [
+    "AGENT_MODULE",
+    "CallStats",
+    "Hypothesis",
+    "Explanation",
+    "PlanOutcome",
+    "Reasoner",
+    "fluent_symbol",
+    "term_text",
+]
+
+AGENT_MODULE = Path(str(resources.files("uavdsl.runtime") / "asp" / "agent.lp"))
+"""The agent's module; it extends the planner's domain modules (it never replaces them)."""
+
+_OPTIONS = ("--parallel-mode=1", "--warn=none")
+_OPT_STRATEGY = "usc,k"
+"""Core-guided optimization: bounds of lexicographic objectives are proved from unsat cores,
+which measured several times faster than branch-and-bound on the paper mission."""
+
+Status = Literal["sat", "unsat", "optimum", "timeout", "timeout-model"]
+
+
+@dataclass(frozen=True)
+class CallStats:
+    """One reasoning call: which function, at which step, how long, and how it ended."""
+
+    function: str
+    step: int
+    seconds: float
+    status: str
+    ground_seconds: float = 0.0
+
+
+@dataclass(frozen=True)
+class Hypothesis:
+    """An exogenous action in an explanation: ``action`` as the paper writes it, at ``step``.
+
+    ``step`` is the step of the occurrence ``o(action, step)``; its effect holds from
+    ``step + 1`` on.
+    """
+
+    action: str
+    step: int
+
+    @property
+    def occurrence(self) -> str:
+        return f"o({self.action},{self.step})"
+
+
+@dataclass(frozen=True)
+class Explanation:
+    """The result of ``explain``: the hypothesized exogenous actions, sorted by step then name."""
+
+    hypotheses: tuple[Hypothesis, ...]
+    cost: int
+    optimal: bool
+
+
+@dataclass(frozen=True)
+class PlanOutcome:
+    """The result of ``compute_plan``: the agent's path from ``step`` on, and what it predicts.
+
+    ``received`` are the steps at which the agent expects the base to receive each
+    picture (absent: not by the horizon); ``reaches_goal`` is true when all are.
+    """
+
+    step: int
+    path: tuple[Point, ...]
+    received: Mapping[str, int]
+    reaches_goal: bool
+    optimal: bool
+
+
+def term_text(sym: clingo.Symbol) -> str:
+    """A term in the paper's notation with mission names unquoted: ``break(r5)``, ``at(u1,(3,6))``."""
+    if sym.type is clingo.SymbolType.String:
+        return sym.string
+    if sym.type is clingo.SymbolType.Number:
+        return str(sym.number)
+    if sym.type is clingo.SymbolType.Function:
+        inner = ",".join(term_text(a) for a in sym.arguments)
+        if sym.name == "":
+            return f"({inner})"
+        return f"{sym.name}({inner})" if sym.arguments else sym.name
+    return str(sym)
+
+
+def fluent_symbol(fluent: Fluent) -> clingo.Symbol:
+    """The ASP term of an observed fluent (names and locations through :mod:`uavdsl.compile.terms`)."""
+    args = [point_term(a) if isinstance(a, tuple) else name_term(a) for a in fluent[1:]]
+    return clingo.Function(str(fluent[0]), args)
+
+
+def _fact(name: str, *args: clingo.Symbol) -> str:
+    return f"{clingo.Function(name, list(args))}."
+
+
+def _num(n: int) -> clingo.Symbol:
+    return clingo.Number(n)
+
+
+_TRUE, _FALSE = clingo.Function("true"), clingo.Function("false")
+_PLANNING = clingo.Function("planning")
+
+
+@dataclass(frozen=True)
+class _Result:
+    status: Status
+    symbols: tuple[clingo.Symbol, ...]
+    cost: tuple[int, ...]
+
+    @property
+    def has_model(self) -> bool:
+        return self.status in ("sat", "optimum", "timeout-model")
+
+
+class Reasoner:
+    """One agent's program and history; see the module docstring.
+
+    ``mission`` is the static description the agent may know (no events);
+    ``mission_plan`` the path of every UAV in the mission plan.
+    """
+
+    def __init__(
+        self,
+        mission: Mission,
+        uav: str,
+        mission_plan: Mapping[str, Sequence[Point]],
+        *,
+        time_limit: float = 1.0,
+        seed: int = 0,
+        reuse: bool = True,
+    ) -> None:
+        self.mission = mission
+        self.uav = uav
+        self.time_limit = time_limit
+        self.seed = seed
+        self.reuse = reuse
+        self.horizon = mission.horizon
+        self.calls: list[CallStats] = []
+        self._base = self._instance(mission, uav, mission_plan)
+        self._modules = (*strategy_modules("aware", planner=False), AGENT_MODULE)
+        self._parts: list[tuple[str, str, str, int]] = []
+        """History parts in order: (name, facts, rule part, step)."""
+        self._observed: set[int] = set()
+        self._ignored: set[int] = set()
+        self._accepted: tuple[tuple[clingo.Symbol, int], ...] = ()
+        self._applied: dict[clingo.Symbol, bool] = {}
+        self._symbols: dict[Hypothesis, tuple[clingo.Symbol, int]] = {}
+        self._counter_step = -1
+        self._counter_model = False
+        self._explained_at = self.horizon
+        self._ctl: clingo.Control | None = None
+        self.ground_seconds = 0.0
+        if reuse:
+            t0 = time.perf_counter()
+            self._ctl = self._fresh()
+            self.ground_seconds = time.perf_counter() - t0
+
+    # -- program construction -------------------------------------------------
+
+    def _instance(self, mission: Mission, uav: str, plan: Mapping[str, Sequence[Point]]) -> str:
+        lines = [compile_mission(mission, "aware").facts, "% the agent's view", _fact("me", name_term(uav))]
+        lines.append(_fact("horizon", _num(mission.horizon)))
+        for v in mission.uavs:
+            if v == uav:
+                continue
+            lines.append(_fact("other", name_term(v)))
+            path = list(plan.get(v, (mission.position[v],)))
+            for s in range(min(len(path) - 1, mission.horizon)):
+                if path[s + 1] != path[s]:
+                    lines.append(
+                        _fact("mission_move", name_term(v), point_term(path[s + 1]), _num(s))
+                    )
+        return "\n".join(lines) + "\n"
+
+    def _fresh(self) -> clingo.Control:
+        """A control with the domain ground to the horizon and the whole history so far."""
+        ctl = clingo.Control([*_OPTIONS, f"--seed={self.seed}"])
+        ctl.add("base", [], self._base)
+        for module in self._modules:
+            ctl.load(str(module))
+        parts: list[tuple[str, Sequence[clingo.Symbol]]] = [("base", []), ("check", [_num(0)])]
+        for t in range(1, self.horizon + 1):
+            parts += [("step", [_num(t)]), ("check", [_num(t)])]
+        ctl.ground(parts)
+        for name, facts, rules, step in self._parts:
+            self._add_part(ctl, name, facts, rules, step)
+        return ctl
+
+    @staticmethod
+    def _add_part(ctl: clingo.Control, name: str, facts: str, rules: str, step: int) -> None:
+        ctl.add(name, [], facts)
+        ctl.ground([(name, []), (rules, [_num(step)])])
+
+    def _extend(self, name: str, facts: str, rules: str, step: int) -> None:
+        self._parts.append((name, facts, rules, step))
+        if self._ctl is not None:
+            t0 = time.perf_counter()
+            self._add_part(self._ctl, name, facts, rules, step)
+            self.ground_seconds += time.perf_counter() - t0
+
+    # -- the history ----------------------------------------------------------
+
+    def observe(self, observation: Observation) -> tuple[ObservedLiteral, ...]:
+        """Add ``obs(F, V, s)`` for everything observed at step ``s``; returns the literals."""
+        m = self.mission
+        literals = observation.fluents(m.radio_nodes, m.uavs, m.targets, m.base)
+        s = observation.step
+        facts = [
+            _fact("obs", fluent_symbol(f), _TRUE if v else _FALSE, _num(s)) for f, v in literals
+        ]
+        self._extend(f"obs_{s}", "\n".join(facts) + "\n", "observed", s)
+        self._observed.add(s)
+        return literals
+
+    def record(self, step: int, move_to: Point | None) -> None:
+        """Add ``hpd(move(U, L), step)`` for the move attempted during ``step`` (none: a stay)."""
+        facts = ""
+        if move_to is not None:
+            act = clingo.Function("move", [name_term(self.uav), point_term(move_to)])
+            facts = _fact("hpd", act, _num(step)) + "\n"
+        self._extend(f"hpd_{step}", facts, "did", step)
+
+    def ignore(self, step: int) -> None:
+        """Set the observations of ``step`` aside for good (they could not be explained)."""
+        self._ignored.add(step)
+
+    @property
+    def accepted(self) -> tuple[Hypothesis, ...]:
+        return tuple(Hypothesis(term_text(e), s) for e, s in self._accepted)
+
+    @property
+    def blocked_pairs(self) -> frozenset[tuple[Point, Point]]:
+        """The neighbour pairs the accepted explanation says are blocked (smaller point first)."""
+        pairs = set()
+        for e, _ in self._accepted:
+            if e.match("block", 2):
+                a, b = (symbol_point(x) for x in e.arguments)
+                pairs.add((a, b) if a <= b else (b, a))
+        return frozenset(pairs)
+
+    def accept(self, explanation: Explanation, now: int) -> None:
+        """Make ``explanation`` (found by :meth:`explain` at ``now``) part of the history."""
+        self._counter_step = -1
+        self._explained_at = now
+        self._accepted = tuple(self._symbols[h] for h in explanation.hypotheses)
+
+    # -- calls ------------------------------------------------------------------
+
+    def _externals(
+        self,
+        now: int,
+        *,
+        explaining: bool = False,
+        goal: bool = False,
+        planning: bool = False,
+        heed_now: bool = True,
+    ) -> dict[clingo.Symbol, bool]:
+        want: dict[clingo.Symbol, bool] = {}
+        if explaining:
+            for s in range(-1, now):
+                want[clingo.Function("explaining", [_num(s)])] = True
+        else:
+            for e, s in self._accepted:
+                want[clingo.Function("accepted", [e, _num(s)])] = True
+            # A UAV explained as unpredictable is expected to stay where it was at
+            # the explanation (compute_plan's assumption), so that a plan relying
+            # on it is checked against what is observed next.
+            for s in range(self._explained_at, self.horizon):
+                want[clingo.Function("frozen", [_num(s)])] = True
+        if goal:
+            want[clingo.Function("goal_check", [_num(now)])] = True
+        if planning:
+            want[_PLANNING] = True
+        for s in self._observed - self._ignored:
+            if heed_now or s != now:
+                want[clingo.Function("heed", [_num(s)])] = True
+        return want
+
+    def _solve(
+        self,
+        function: str,
+        now: int,
+        want: dict[clingo.Symbol, bool],
+        optimize: bool,
+        *,
+        assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
+        budget: float | None = None,
+        record: bool = True,
+    ) -> _Result:
+        """Switch the externals to ``want`` and solve within ``budget`` seconds."""
+        t0 = time.perf_counter()
+        ground = 0.0
+        if self._ctl is not None:
+            ctl = self._ctl
+            for sym in [s for s, v in self._applied.items() if v and s not in want]:
+                ctl.assign_external(sym, False)
+            for sym in want:
+                if not self._applied.get(sym):
+                    ctl.assign_external(sym, True)
+            self._applied = dict(want)
+        else:
+            ctl = self._fresh()
+            for sym in want:
+                ctl.assign_external(sym, True)
+            ground = time.perf_counter() - t0
+        config = ctl.configuration
+        config.solve.opt_mode = "opt" if optimize else "ignore"  # type: ignore[union-attr]
+        config.solver.opt_strategy = _OPT_STRATEGY  # type: ignore[union-attr]
+        ctl.configuration.solve.models = 0 if optimize else 1  # type: ignore[union-attr]
+        found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
+
+        def on_model(model: clingo.Model) -> None:
+            found.append((tuple(model.symbols(shown=True)), tuple(model.cost)))
+
+        limit = self.time_limit if budget is None else max(budget, 0.0)
+        with ctl.solve(  # type: ignore[call-overload]
+            on_model=on_model, async_=True, assumptions=list(assumptions)
+        ) as handle:
+            finished = handle.wait(limit)
+            if not finished:
+                handle.cancel()
+            result = handle.get()
+        if not finished:
+            status: Status = "timeout-model" if found else "timeout"
+        elif result.unsatisfiable:
+            status = "unsat"
+        else:
+            status = "optimum" if optimize else "sat"
+        symbols, cost = found[-1] if found else ((), ())
+        if record:
+            self.calls.append(CallStats(function, now, time.perf_counter() - t0, status, ground))
+        return _Result(status, symbols, cost)
+
+    def consistent(self, now: int) -> bool | None:
+        """Whether the history is explained by the accepted explanation; ``None`` on timeout."""
+        r = self._solve("unexpected", now, self._externals(now), optimize=False)
+        if r.status == "timeout":
+            return None
+        if r.has_model:
+            # A model in which the base still lacks a picture settles goal_achieved(now).
+            self._counter_model = clingo.Function("unfinished", [_num(now)]) in r.symbols
+            self._counter_step = now
+        return r.has_model
+
+    def plan_holds(
+        self, now: int, path: Mapping[int, Point], goal_step: int | None
+    ) -> bool | None:
+        """Whether the history has a model in which the agent flies ``path`` (step -> location)
+        and, when ``goal_step`` is given, the base has every picture by then.
+
+        ``True`` implies :meth:`consistent`; ``False`` means that the history is
+        inconsistent or that the current plan no longer works in any model of it
+        (``None`` on timeout). This is the agent's check at every ordinary step:
+        one call, which also settles ``goal_achieved`` when it finds a picture
+        missing at ``now``.
+        """
+        assumptions = [
+            (clingo.Function("h", [clingo.Function("at", [name_term(self.uav), point_term(p)]),
+                                   _num(s)]), True)
+            for s, p in sorted(path.items())
+            if now < s <= self.horizon
+        ]
+        if goal_step is not None and now <= goal_step <= self.horizon:
+            assumptions.append((clingo.Function("unfinished", [_num(goal_step)]), False))
+        r = self._solve(
+            "unexpected", now, self._externals(now), optimize=False, assumptions=assumptions
+        )
+        if r.status == "timeout":
+            return None
+        if r.has_model:
+            self._counter_model = clingo.Function("unfinished", [_num(now)]) in r.symbols
+            self._counter_step = now
+        return r.has_model
+
+    def expected(self, now: int, literals: Sequence[ObservedLiteral]) -> tuple[ObservedLiteral, ...]:
+        """The observed literals of ``now`` that differ from what the agent expected at ``now``."""
+        r = self._solve("expect", now, self._externals(now, heed_now=False), optimize=False)
+        if not r.has_model:
+            return ()
+        held = {
+            sym.arguments[0]
+            for sym in r.symbols
+            if sym.match("h", 2) and sym.arguments[1] == _num(now)
+        }
+        return tuple((f, v) for f, v in literals if (fluent_symbol(f) in held) != v)
+
+    def explain(self, now: int) -> Explanation | None:
+        """The cheapest set of exogenous actions before ``now`` that makes the history consistent."""
+        r = self._solve("explain", now, self._externals(now, explaining=True), optimize=True)
+        if not r.has_model:
+            return None
+        occurred = []
+        for sym in r.symbols:
+            if sym.match("o", 2):
+                action, step = sym.arguments
+                if action.name in ("break", "repair", "aborted", "unpredictable", "block"):
+                    occurred.append((action, symbol_int(step)))
+        occurred.sort(key=lambda o: (o[1], term_text(o[0])))
+        hypotheses = tuple(Hypothesis(term_text(a), s) for a, s in occurred)
+        self._symbols.update(zip(hypotheses, occurred, strict=True))
+        cost = r.cost[0] if r.cost else 0
+        return Explanation(hypotheses, cost, r.status == "optimum")
+
+    def goal_achieved(self, now: int) -> bool:
+        """True when the base has every picture at ``now`` in every model of the history.
+
+        When the last consistency check at ``now`` already found a model in which
+        a picture is missing, that model answers the question without a call.
+        """
+        if self._counter_step == now and self._counter_model:
+            return False
+        r = self._solve("goal_achieved", now, self._externals(now, goal=True), optimize=False)
+        return r.status == "unsat"
+
+    def compute_plan(self, now: int) -> PlanOutcome | None:
+        """The agent's own path from ``now`` on; ``None`` when no plan was found in time.
+
+        One optimization (core-guided, which proves the lower bounds of the
+        mission length quickly) over the objectives of ``agent.lp``, with every
+        UAV that moved unpredictably frozen from the explanation on. When no plan reaches
+        the goal by the horizon, the plan delivers as many pictures as it can.
+        """
+        r = self._solve("compute_plan", now, self._externals(now, planning=True), optimize=True)
+        if not r.has_model:
+            return None
+        at: dict[int, Point] = {}
+        received: dict[str, int] = {}
+        for sym in r.symbols:
+            if sym.match("h", 2) and sym.arguments[0].match("at", 2):
+                fluent, step = sym.arguments
+                if symbol_name(fluent.arguments[0]) == self.uav:
+                    at[symbol_int(step)] = symbol_point(fluent.arguments[1])
+            elif sym.match("received", 2):
+                received[symbol_name(sym.arguments[0])] = symbol_int(sym.arguments[1])
+        path = tuple(at[s] for s in range(now, self.horizon + 1))
+        # Trailing stays carry no information: the UAV stays where its path ends.
+        end = len(path)
+        while end > 1 and path[end - 1] == path[end - 2]:
+            end -= 1
+        return PlanOutcome(
+            step=now,
+            path=path[:end],
+            received=dict(sorted(received.items())),
+            reaches_goal=len(received) == len(self.mission.targets),
+            optimal=r.status == "optimum",
+        )

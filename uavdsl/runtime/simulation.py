@@ -1,0 +1,126 @@
+"""The simulation loop: the ground truth, one agent per UAV, and the report.
+
+:func:`simulate` runs a mission plan in the real world of spec sections 3 and
+5. Each step it hands every UAV still under its controller's command its
+observation, collects the agents' actions, and advances the world; it stops
+when the base has every picture (the metrics cannot change after it) or at the
+horizon. A UAV that aborted, was lost or was diverted has left its controller:
+its agent no longer runs. A mission that fails is reported as failed.
+"""
+
+from __future__ import annotations
+
+from uavdsl.model import Mission, Point
+from uavdsl.plan import Plan
+from uavdsl.runtime.agent import Agent, BlindAgent, Decision, brief
+from uavdsl.runtime.network import IdealNetwork, SimulatedNetwork
+from uavdsl.runtime.report import SimulationReport, StepRecord, UavRecord
+from uavdsl.runtime.world import GroundTruth, WorldState
+
+__all__ = ["PlanMismatch", "DEFAULT_TIME_LIMIT", "simulate"]
+
+DEFAULT_TIME_LIMIT = 1.0
+"""Seconds allowed to each reasoning call of an agent."""
+
+
+class PlanMismatch(ValueError):
+    """The plan cannot be run in this mission (another mission's, or a UAV without a path)."""
+
+
+def _check_plan(mission: Mission, plan: Plan) -> None:
+    if plan.mission != mission.name:
+        raise PlanMismatch(f"the plan is for mission {plan.mission!r}, not {mission.name!r}")
+    missing = [u for u in mission.uavs if not plan.paths.get(u)]
+    if missing:
+        raise PlanMismatch(f"the plan has no path for {', '.join(missing)}")
+    unknown = sorted(set(plan.paths) - set(mission.uavs))
+    if unknown:
+        raise PlanMismatch(f"the plan moves {', '.join(unknown)}, not UAVs of the mission")
+    for u in mission.uavs:
+        if plan.paths[u][0] != mission.position[u]:
+            raise PlanMismatch(f"the plan starts {u} at {plan.paths[u][0]}, not at its start")
+
+
+def _record(
+    state: WorldState, received: dict[str, int], decisions: dict[str, Decision], done: set[str]
+) -> StepRecord:
+    uavs = {
+        u: UavRecord(
+            at=s.at,
+            status="done" if u in done and s.status == "active" else s.status,
+            radio=s.radio,
+            pictures=s.pictures,
+        )
+        for u, s in state.uavs.items()
+    }
+    contact = tuple(sorted((tuple(sorted(g)) for g in state.groups), key=lambda g: g[0]))
+    return StepRecord(
+        step=state.step,
+        uavs=uavs,
+        down=state.down,
+        blocked=state.blocked,
+        links=tuple(sorted(tuple(sorted(p)) for p in state.links)),  # type: ignore[misc]
+        contact=contact,
+        holdings=state.holdings,
+        base_pictures=state.base_pictures,
+        received=dict(received),
+        events=state.events,
+        refused=state.refused,
+        agents=decisions,
+    )
+
+
+def simulate(
+    mission: Mission,
+    plan: Plan,
+    *,
+    replan: bool = True,
+    seed: int = 0,
+    time_limit: float = DEFAULT_TIME_LIMIT,
+    network: SimulatedNetwork | None = None,
+    reuse: bool = True,
+) -> SimulationReport:
+    """Run ``plan`` in ``mission``'s real world with one agent per UAV.
+
+    ``replan=False`` executes the plan blindly (no agent reasons). ``seed`` seeds
+    the network layer and the solver; the same input gives the same report.
+    ``time_limit`` bounds every reasoning call; ``reuse=False`` re-grounds each
+    call from scratch (for the benchmark). Raises :class:`PlanMismatch` for a plan
+    that does not belong to the mission; never raises for a failed mission.
+    """
+    _check_plan(mission, plan)
+    world = GroundTruth(mission, network if network is not None else IdealNetwork(mission, seed))
+    agents: dict[str, Agent | BlindAgent] = {}
+    for u in mission.uavs:
+        briefing = brief(mission, plan, u)
+        if replan:
+            agents[u] = Agent(briefing, time_limit=time_limit, seed=seed, reuse=reuse)
+        else:
+            agents[u] = BlindAgent(briefing)
+    done: set[str] = set()
+    steps: list[StepRecord] = []
+    while True:
+        state = world.state
+        decisions: dict[str, Decision] = {}
+        for u in mission.uavs:
+            if state.uavs[u].status == "active":
+                d = agents[u].decide(world.observe(u))
+                decisions[u] = d
+                if d.done:
+                    done.add(u)
+        steps.append(_record(state, world.recorder.received, decisions, done))
+        if world.recorder.done or state.step >= mission.horizon:
+            break
+        intents: dict[str, Point] = {u: d.move_to for u, d in decisions.items()}
+        world.advance(intents)
+    return SimulationReport(
+        mission=mission,
+        strategy=plan.strategy,
+        seed=seed,
+        replan=replan,
+        plan={u: tuple(plan.paths[u]) for u in mission.uavs},
+        predicted=plan.metrics,
+        metrics=world.recorder.metrics(),
+        steps=tuple(steps),
+        agents={u: a.report() for u, a in agents.items()},
+    )
