@@ -1,0 +1,58 @@
+"""The README never lies: its missions validate and its commands are the CI's."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from typer.testing import CliRunner
+
+from uavdsl.cli import app
+
+ROOT = Path(__file__).resolve().parents[2]
+README = (ROOT / "README.md").read_text(encoding="utf-8")
+FENCE = re.compile(r"```[a-z]*\n(.*?)```", re.S)
+
+
+def blocks() -> list[str]:
+    return FENCE.findall(README)
+
+
+def test_readme_mission_tour_validates(tmp_path: Path) -> None:
+    missions = [b for b in blocks() if b.startswith("mission ")]
+    assert missions, "the README shows a mission"
+    for i, text in enumerate(missions):
+        path = tmp_path / f"tour{i}.mission"
+        path.write_text(text, encoding="utf-8")
+        result = CliRunner().invoke(app, ["lint", "--strict", str(path)])
+        assert result.exit_code == 0, result.output
+
+
+def test_readme_broken_example_prints_what_the_readme_shows(
+    tmp_path: Path, monkeypatch
+) -> None:
+    shown = next(b for b in blocks() if b.startswith("$ uavdsl validate broken.mission"))
+    expected = shown.split("\n", 1)[1]
+    broken = (
+        "mission demo\nradio range 7\nmove range 3\nbase hb at (0, 0)\n"
+        "relay r1 at (0 6)\ntarget t1 at (3, 0)\nuav u1 at hb\n"
+    )
+    (tmp_path / "broken.mission").write_text(broken, encoding="utf-8")
+    monkeypatch.chdir(tmp_path)
+    result = CliRunner().invoke(app, ["validate", "broken.mission"])
+    assert result.exit_code == 1
+    assert expected.strip() in result.stdout
+
+
+def test_ci_runs_exactly_the_readme_test_command() -> None:
+    commands = [b.strip() for b in blocks() if b.strip().startswith("python3 -m pip install")]
+    assert len(commands) == 2, "the quick start has two commands"
+    test_command = commands[1]
+    ci = (ROOT / ".ci" / "run").read_text(encoding="utf-8")
+    assert test_command in ci.splitlines()
+
+
+def test_readme_main_job_is_a_bundled_mission() -> None:
+    first = next(b.strip() for b in blocks() if b.strip().startswith("python3 -m pip install"))
+    mission = first.split()[-1]
+    assert (ROOT / mission).is_file()

@@ -1,0 +1,66 @@
+"""One bundled mission per event kind: what the agents explain, that they replan, the outcome."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.runtime.conftest import bundled
+from uavdsl.runtime.simulation import simulate
+
+
+@pytest.fixture(scope="module")
+def runs():
+    """Each event mission simulated once with replanning agents and once blindly."""
+    out = {}
+    for name in ("relay_repair", "uav_abort", "uav_lost", "uav_divert", "blocked_corridor"):
+        mission, plan = bundled(name)
+        out[name] = (simulate(mission, plan), simulate(mission, plan, replan=False))
+    return out
+
+
+def _hypotheses(report, uav):
+    return [set(e.hypotheses) for e in report.agents[uav].explanations]
+
+
+def test_fail_and_repair_are_both_explained(runs):
+    smart, _ = runs["relay_repair"]
+    explained = _hypotheses(smart, "u1")
+    assert explained[0] == {"break(r2)"}
+    assert {"break(r2)", "repair(r2)"} in explained
+    assert smart.agents["u1"].replans >= 1
+    assert smart.success
+
+
+def test_abort_is_explained_and_the_other_uav_takes_over(runs):
+    smart, blind = runs["uav_abort"]
+    assert _hypotheses(smart, "u1")[0] == {"aborted(u2)"}
+    assert smart.agents["u1"].replans >= 1
+    assert smart.success and not blind.success
+
+
+def test_a_lost_uav_is_explained_and_the_mission_still_succeeds(runs):
+    smart, blind = runs["uav_lost"]
+    explained = _hypotheses(smart, "u2")
+    assert explained and all(any("u1" in h for h in e) for e in explained)
+    assert smart.agents["u2"].replans >= 1
+    assert smart.success and not blind.success
+
+
+def test_a_diverted_uav_is_explained_as_unpredictable(runs):
+    smart, blind = runs["uav_divert"]
+    assert _hypotheses(smart, "u2")[0] == {"unpredictable(u1)"}
+    assert smart.agents["u2"].replans >= 1
+    assert smart.success and not blind.success
+
+
+def test_a_refused_move_is_explained_by_a_block_and_avoided(runs):
+    smart, blind = runs["blocked_corridor"]
+    assert _hypotheses(smart, "u1")[0] == {"block((6,3),(9,3))"}
+    assert any(s.refused == ("u1",) for s in smart.steps)
+    assert smart.agents["u1"].replans >= 1
+    assert smart.success and not blind.success
+
+
+def test_replanning_makes_the_difference_against_blind_execution(runs):
+    differences = [name for name, (smart, blind) in runs.items() if smart.success and not blind.success]
+    assert set(differences) >= {"uav_abort", "uav_lost", "uav_divert", "blocked_corridor"}
