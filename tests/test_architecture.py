@@ -1,0 +1,59 @@
+"""The pipeline's layers stay clean: the core never imports the CLI, stages import backwards only."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[1] / "uavdsl"
+
+# Each stage may import itself, the shared contracts and the stages before it.
+SHARED = {"uavdsl", "uavdsl.diagnostics", "uavdsl.limits", "uavdsl.model", "uavdsl.plan"}
+ORDER = ["grammar", "checks", "compile", "world", "solve", "runtime", "render", "cli"]
+
+
+def imported_modules(path: Path) -> set[str]:
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    names: set[str] = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            names.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names.add(node.module)
+    return {n for n in names if n == "uavdsl" or n.startswith("uavdsl.")}
+
+
+def stage_of(module: str) -> str | None:
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 and parts[1] in ORDER else None
+
+
+SOURCES = sorted(p for p in PACKAGE.rglob("*.py"))
+
+
+@pytest.mark.parametrize("path", SOURCES, ids=lambda p: str(p.relative_to(PACKAGE.parent)))
+def test_modules_import_only_earlier_stages(path: Path) -> None:
+    own = path.relative_to(PACKAGE).parts[0]
+    own_stage = own if own in ORDER else None
+    for module in imported_modules(path):
+        if module in SHARED:
+            continue
+        stage = stage_of(module)
+        assert stage is not None, f"{module} is neither a stage nor a shared contract"
+        if own_stage is None:
+            pytest.fail(f"shared contract {path.name} imports the stage module {module}")
+        assert ORDER.index(stage) <= ORDER.index(own_stage), (
+            f"{own_stage} must not import the later stage {module}"
+        )
+
+
+def test_core_never_imports_the_cli() -> None:
+    offenders = [
+        str(p.relative_to(PACKAGE.parent))
+        for p in SOURCES
+        if p.relative_to(PACKAGE).parts[0] != "cli"
+        and any(m.startswith("uavdsl.cli") for m in imported_modules(p))
+    ]
+    assert offenders == []
