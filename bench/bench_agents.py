@@ -61,8 +61,15 @@ def main() -> None:
     ratio = round(float(scratch["simulation_s"]) / float(reuse["simulation_s"]), 2)
     rows = [reuse, scratch]
     keys = [
-        "reuse", "simulation_s", "calls", "all_median_ms", "all_p95_ms",
-        "explain_replan_median_ms", "explain_replan_p95_ms", "timeouts", "success",
+        "reuse",
+        "simulation_s",
+        "calls",
+        "all_median_ms",
+        "all_p95_ms",
+        "explain_replan_median_ms",
+        "explain_replan_p95_ms",
+        "timeouts",
+        "success",
     ]
     print(" | ".join(keys))
     for r in rows:

@@ -33,7 +33,14 @@ def test_json_report_and_trace(tmp_path):
     trace = tmp_path / "run.jsonl"
     r = runner.invoke(
         app,
-        ["simulate", str(MISSIONS / "uav_abort.mission"), "--format", "json", "--trace", str(trace)],
+        [
+            "simulate",
+            str(MISSIONS / "uav_abort.mission"),
+            "--format",
+            "json",
+            "--trace",
+            str(trace),
+        ],
     )
     assert r.exit_code == 0, r.output
     doc = json.loads(r.output)
@@ -50,7 +57,15 @@ def test_yaml_report_with_a_plan_file(tmp_path):
     assert r.exit_code == 0, r.output
     plan_file.write_text(r.output)
     r = runner.invoke(
-        app, ["simulate", str(MISSIONS / "relay_repair.mission"), "--plan", str(plan_file), "--format", "yaml"]
+        app,
+        [
+            "simulate",
+            str(MISSIONS / "relay_repair.mission"),
+            "--plan",
+            str(plan_file),
+            "--format",
+            "yaml",
+        ],
     )
     assert r.exit_code == 0, r.output
     assert yaml.safe_load(r.output)["success"] is True
@@ -67,6 +82,8 @@ def test_a_bad_mission_file_exits_2_with_diagnostics(tmp_path):
 def test_a_malformed_plan_exits_2(tmp_path):
     plan_file = tmp_path / "plan.json"
     plan_file.write_text('{"format": "nope"}')
-    r = runner.invoke(app, ["simulate", str(MISSIONS / "relay_repair.mission"), "--plan", str(plan_file)])
+    r = runner.invoke(
+        app, ["simulate", str(MISSIONS / "relay_repair.mission"), "--plan", str(plan_file)]
+    )
     assert r.exit_code == 2
     assert "not a plan document" in r.output

@@ -98,7 +98,9 @@ def test_an_unexpected_loss_of_contact_is_explained_by_the_relay_breaking():
     assert decisions[2].explanation == ("break(r1)",)
     assert decisions[2].replanned
     # The new plan comes back within radio range of the base: (3, 0) or nearer.
-    assert min(x for x, _ in decisions[2].plan[1:]) <= 3 and max(x for x, _ in decisions[2].plan) == 6
+    assert (
+        min(x for x, _ in decisions[2].plan[1:]) <= 3 and max(x for x, _ in decisions[2].plan) == 6
+    )
 
 
 def test_nothing_unexpected_means_no_explanation_and_the_plan_is_followed():

@@ -62,5 +62,7 @@ def test_a_refused_move_is_explained_by_a_block_and_avoided(runs):
 
 
 def test_replanning_makes_the_difference_against_blind_execution(runs):
-    differences = [name for name, (smart, blind) in runs.items() if smart.success and not blind.success]
+    differences = [
+        name for name, (smart, blind) in runs.items() if smart.success and not blind.success
+    ]
     assert set(differences) >= {"uav_abort", "uav_lost", "uav_divert", "blocked_corridor"}

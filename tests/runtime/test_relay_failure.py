@@ -40,7 +40,10 @@ def test_the_uavs_meet_unexpectedly_after_the_failure(paper):
         e
         for a in report.agents.values()
         for e in a.explanations
-        if any(o.startswith("obs(in_contact(u2,u1),true") or o.startswith("obs(in_contact(u1,u2),true") for o in e.unexpected)
+        if any(
+            o.startswith("obs(in_contact(u2,u1),true") or o.startswith("obs(in_contact(u1,u2),true")
+            for o in e.unexpected
+        )
     ]
     assert meetings and min(e.step for e in meetings) > 6
 

@@ -61,6 +61,11 @@ def test_the_trace_follows_the_documented_format():
     noted = [s for s in steps if s["agents"]]
     assert noted and noted[0]["agents"]["u1"]["explanation"] == ["block((6,3),(9,3))"]
     assert noted[0]["agents"]["u1"]["replanned"] is True
-    assert summary == {"summary": {"success": True, **{k: report.to_dict()["metrics"][k] for k in ("length", "staleness", "targets")}}}
+    assert summary == {
+        "summary": {
+            "success": True,
+            **{k: report.to_dict()["metrics"][k] for k in ("length", "staleness", "targets")},
+        }
+    }
     for line in trace_lines(report):
         assert line == line.rstrip() and list(json.loads(line)) == sorted(json.loads(line))

@@ -73,11 +73,11 @@ def _step_lines(mission: Mission, rec: StepRecord, prev: StepRecord | None) -> l
         if d.explanation is not None:
             expl = ", ".join(d.explanation) if d.explanation else "nothing"
             lines.append(f"  {u}: explains it by {expl}")
+        if d.note:
+            lines.append(f"  {u}: {d.note}")
         if d.replanned and d.plan is not None:
             route = " -> ".join(_where(mission, p) for p in d.plan)
             lines.append(f"  {u}: new plan {route}")
-        if d.note:
-            lines.append(f"  {u}: {d.note}")
     return lines
 
 
@@ -106,7 +106,9 @@ def format_report_text(report: SimulationReport) -> str:
     lines.append("")
     last = report.steps[-1].step
     if report.success:
-        lines.append(f"mission succeeded: the base has every picture at step {report.metrics.length}")
+        lines.append(
+            f"mission succeeded: the base has every picture at step {report.metrics.length}"
+        )
     else:
         missing = [t for t, m in report.metrics.targets.items() if m.received is None]
         lines.append(f"mission FAILED: at step {last} the base lacks {', '.join(missing)}")
@@ -119,10 +121,14 @@ def format_report_text(report: SimulationReport) -> str:
     rows = [("length", "length", None), ("total staleness", "staleness", None)]
     rows += [(f"{t} taken/received", "target", t) for t in mission.targets]
     table = [["metrics", "plan (predicted)", "simulation (real)"]]
-    table += [[label, _cell(report.predicted, r, t), _cell(report.metrics, r, t)] for label, r, t in rows]
+    table += [
+        [label, _cell(report.predicted, r, t), _cell(report.metrics, r, t)] for label, r, t in rows
+    ]
     widths = [max(len(r[i]) for r in table) for i in range(3)]
     lines.append("")
-    lines.extend("  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in table)
+    lines.extend(
+        "  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in table
+    )
     return "\n".join(lines)
 
 
@@ -150,7 +156,9 @@ def simulate_command(
     ] = OutputFormat.TEXT,
     trace: Annotated[
         Path | None,
-        typer.Option("--trace", metavar="FILE", help="Write a JSON Lines trace (docs/trace-format.md)."),
+        typer.Option(
+            "--trace", metavar="FILE", help="Write a JSON Lines trace (docs/trace-format.md)."
+        ),
     ] = None,
     time_limit: Annotated[
         float,
@@ -169,9 +177,7 @@ def simulate_command(
                 plan = plan_mission(mission, strategy.value).plan
             except NoPlan as exc:
                 raise _CannotRun(f"{mission_file}: no initial plan: {exc.message}") from None
-        report = simulate(
-            mission, plan, replan=not no_replan, seed=seed, time_limit=time_limit
-        )
+        report = simulate(mission, plan, replan=not no_replan, seed=seed, time_limit=time_limit)
     except _CannotRun as exc:
         raise _fail(str(exc)) from None
     except PlanMismatch as exc:
@@ -186,5 +192,7 @@ def simulate_command(
     elif output is OutputFormat.JSON:
         typer.echo(json.dumps(report.to_dict(), indent=2, sort_keys=True))
     else:
-        typer.echo(yaml.safe_dump(report.to_dict(), sort_keys=True, default_flow_style=None), nl=False)
+        typer.echo(
+            yaml.safe_dump(report.to_dict(), sort_keys=True, default_flow_style=None), nl=False
+        )
     raise typer.Exit(0 if report.success else 1)

@@ -31,6 +31,7 @@ __all__ = [
     "strategy_modules",
     "shortest_distances",
     "pairs_within",
+    "twins",
 ]
 
 STRATEGIES = ("aware", "optimistic", "unaware")

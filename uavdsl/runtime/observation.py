@@ -57,15 +57,17 @@ class Observation:
     base_pictures: frozenset[str] | None
 
     def fluents(
-        self, radio_nodes: tuple[str, ...], uavs: tuple[str, ...], targets: tuple[str, ...], base: str
+        self,
+        radio_nodes: tuple[str, ...],
+        uavs: tuple[str, ...],
+        targets: tuple[str, ...],
+        base: str,
     ) -> tuple[ObservedLiteral, ...]:
         """The observed literals, in a fixed order, given the mission's static description."""
         me = self.uav
         out: list[ObservedLiteral] = [(("at", me, self.at), True), (("down", me), not self.radio)]
         out.extend((("has", me, t), t in self.pictures) for t in targets)
-        out.extend(
-            (("in_contact", me, n), n in self.in_contact) for n in radio_nodes if n != me
-        )
+        out.extend((("in_contact", me, n), n in self.in_contact) for n in radio_nodes if n != me)
         where = dict(self.seen)
         for v in uavs:
             if v == me:

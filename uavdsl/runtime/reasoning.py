@@ -20,8 +20,9 @@ call only switches externals (``explaining/1``, ``accepted/2``, ``goal_check/1``
 - :meth:`Reasoner.compute_plan` -- the agent's own moves from now on.
 
 With ``reuse=False`` every call builds and grounds a fresh program with the
-whole history instead; the answers are the same, and ``bench/bench_agents.py``
-measures what reuse saves.
+whole history instead; the answers are equally good (ties between equally
+cheap models may be broken differently, since the solver's learnt state
+differs), and ``bench/bench_agents.py`` measures what reuse saves.
 """
 
 from __future__ import annotations
@@ -114,7 +115,7 @@ class PlanOutcome:
 
 
 def term_text(sym: clingo.Symbol) -> str:
-    """A term in the paper's notation with mission names unquoted: ``break(r5)``, ``at(u1,(3,6))``."""
+    """A term in the paper's notation, mission names unquoted: ``break(r5)``, ``at(u1,(3,6))``."""
     if sym.type is clingo.SymbolType.String:
         return sym.string
     if sym.type is clingo.SymbolType.Number:
@@ -128,7 +129,7 @@ def term_text(sym: clingo.Symbol) -> str:
 
 
 def fluent_symbol(fluent: Fluent) -> clingo.Symbol:
-    """The ASP term of an observed fluent (names and locations through :mod:`uavdsl.compile.terms`)."""
+    """The ASP term of an observed fluent (names, locations through :mod:`uavdsl.compile.terms`)."""
     args = [point_term(a) if isinstance(a, tuple) else name_term(a) for a in fluent[1:]]
     return clingo.Function(str(fluent[0]), args)
 
@@ -202,7 +203,11 @@ class Reasoner:
     # -- program construction -------------------------------------------------
 
     def _instance(self, mission: Mission, uav: str, plan: Mapping[str, Sequence[Point]]) -> str:
-        lines = [compile_mission(mission, "aware").facts, "% the agent's view", _fact("me", name_term(uav))]
+        lines = [
+            compile_mission(mission, "aware").facts,
+            "% the agent's view",
+            _fact("me", name_term(uav)),
+        ]
         lines.append(_fact("horizon", _num(mission.horizon)))
         for v in mission.uavs:
             if v == uav:
@@ -386,9 +391,7 @@ class Reasoner:
             self._counter_step = now
         return r.has_model
 
-    def plan_holds(
-        self, now: int, path: Mapping[int, Point], goal_step: int | None
-    ) -> bool | None:
+    def plan_holds(self, now: int, path: Mapping[int, Point], goal_step: int | None) -> bool | None:
         """Whether the history has a model in which the agent flies ``path`` (step -> location)
         and, when ``goal_step`` is given, the base has every picture by then.
 
@@ -399,8 +402,12 @@ class Reasoner:
         missing at ``now``.
         """
         assumptions = [
-            (clingo.Function("h", [clingo.Function("at", [name_term(self.uav), point_term(p)]),
-                                   _num(s)]), True)
+            (
+                clingo.Function(
+                    "h", [clingo.Function("at", [name_term(self.uav), point_term(p)]), _num(s)]
+                ),
+                True,
+            )
             for s, p in sorted(path.items())
             if now < s <= self.horizon
         ]
@@ -416,7 +423,9 @@ class Reasoner:
             self._counter_step = now
         return r.has_model
 
-    def expected(self, now: int, literals: Sequence[ObservedLiteral]) -> tuple[ObservedLiteral, ...]:
+    def expected(
+        self, now: int, literals: Sequence[ObservedLiteral]
+    ) -> tuple[ObservedLiteral, ...]:
         """The observed literals of ``now`` that differ from what the agent expected at ``now``."""
         r = self._solve("expect", now, self._externals(now, heed_now=False), optimize=False)
         if not r.has_model:
@@ -429,7 +438,7 @@ class Reasoner:
         return tuple((f, v) for f, v in literals if (fluent_symbol(f) in held) != v)
 
     def explain(self, now: int) -> Explanation | None:
-        """The cheapest set of exogenous actions before ``now`` that makes the history consistent."""
+        """The cheapest exogenous actions before ``now`` that make the history consistent."""
         r = self._solve("explain", now, self._externals(now, explaining=True), optimize=True)
         if not r.has_model:
             return None

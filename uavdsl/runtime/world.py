@@ -127,7 +127,9 @@ class GroundTruth:
         self._divert_to: dict[str, Point] = {}
         starts = {u: mission.position[u] for u in mission.uavs}
         status = {u: "active" for u in mission.uavs}
-        self._state = self._settle(0, starts, status, frozenset(), frozenset(), no_pictures(mission), ())
+        self._state = self._settle(
+            0, starts, status, frozenset(), frozenset(), no_pictures(mission), ()
+        )
 
     @property
     def state(self) -> WorldState:
