@@ -1,4 +1,4 @@
-"""The pipeline's layers stay clean: the core never imports the CLI, stages import backwards only."""
+"""Layers stay clean: the core never imports the CLI, and stages import only earlier ones."""
 
 from __future__ import annotations
 

@@ -187,7 +187,7 @@ def _point(value: Any) -> Point:
     if not isinstance(value, list | tuple) or len(value) != 2:
         raise PlanFormatError(f"a location is [x, y], got {value!r}")
     x, y = value
-    if isinstance(x, bool) or isinstance(y, bool) or not isinstance(x, int) or not isinstance(y, int):
+    if not all(type(v) is int for v in (x, y)):  # bool is an int subclass: refuse it
         raise PlanFormatError(f"a location is [x, y] with integers, got {value!r}")
     return (x, y)
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib
 from typing import Annotated
 
 import typer
@@ -37,10 +38,14 @@ def main() -> None:
     app()
 
 
-# Sub-commands register themselves on `app` when imported: one line per module,
-# each module owned by one capability (lint/validate, compile/plan/check, simulate, render).
-import uavdsl.cli.check  # noqa: E402,F401  (uavdsl check)
-import uavdsl.cli.lint  # noqa: E402,F401  (uavdsl validate, uavdsl lint)
-import uavdsl.cli.render  # noqa: E402,F401  (uavdsl render)
-import uavdsl.cli.plan  # noqa: E402,F401  (uavdsl compile, uavdsl plan)
-import uavdsl.cli.simulate  # noqa: E402,F401  (uavdsl simulate)
+# Sub-commands register themselves on `app` when their module is imported, one
+# module per capability; the order here is the order of `uavdsl --help`.
+COMMAND_MODULES = (
+    "uavdsl.cli.lint",  # validate, lint
+    "uavdsl.cli.plan",  # compile, plan
+    "uavdsl.cli.check",  # check
+    "uavdsl.cli.simulate",  # simulate
+    "uavdsl.cli.render",  # render
+)
+for _module in COMMAND_MODULES:
+    importlib.import_module(_module)
