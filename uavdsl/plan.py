@@ -179,7 +179,9 @@ class Plan:
             )
         except PlanFormatError:
             raise
-        except (KeyError, TypeError, ValueError, AttributeError) as exc:
+        except KeyError as exc:
+            raise PlanFormatError(f"missing field {exc}") from None
+        except (TypeError, ValueError, AttributeError) as exc:
             raise PlanFormatError(f"malformed plan document: {type(exc).__name__}: {exc}") from None
 
 
