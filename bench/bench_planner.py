@@ -2,13 +2,17 @@
 
 Run from the repository root::
 
-    python bench/bench_planner.py [--cap SECONDS] [--quick]
+    python bench/bench_planner.py [--cap SECONDS] [--quick] [--only LABEL] [--profile]
+                                  [--instances]
 
 Prints a table and writes ``bench/results/planner.json``. Times are wall-clock
 seconds on this machine (single solver thread). Each encoding gets ``--cap``
 seconds per instance; a capped run reports the best plan so far (or none).
 The bench asserts that both encodings find the same optimal metrics on every
-instance both solve to optimality.
+instance both solve to optimality, and that every plan found re-checks in the
+plain-Python world model. ``--instances`` only prints the generated instances
+(parameters, relay coverage, lower bound) and a picture of each layout;
+``--profile`` prints, per instance, where the time goes horizon by horizon.
 """
 
 from __future__ import annotations
@@ -17,99 +21,273 @@ import argparse
 import json
 import random
 import sys
+import tempfile
 import time
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 from baseline.encoding import compile_baseline
 
-from uavdsl.compile import compile_mission
-from uavdsl.model import Mission, neighbour_map
-from uavdsl.solve.planner import decode_plan, solve_program
+from uavdsl.checks.lint import base_contact_locations, earliest_arrival
+from uavdsl.compile import Program, compile_mission
+from uavdsl.model import Mission, Point, squared_distance
+from uavdsl.solve.planner import Progress, decode_plan, solve_program
+from uavdsl.world import check_plan
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "bench" / "results" / "planner.json"
 
-# (uavs, targets, lattice side): side**2 locations, lattice step 3, radio range 7.
+# The paper's geometry (spec section 7): a lattice of step 3 = move range, so a
+# move goes to one of the 4 lattice neighbours; radio range 7, so two UAVs
+# link up to 2 lattice steps apart, and relays 2 steps apart form a chain.
+STEP = 3
+RADIO = 7
+
+
+@dataclass(frozen=True)
+class Instance:
+    """The explicit parameters of one generated mission (see :func:`generated_mission`)."""
+
+    uavs: int
+    targets: int
+    side: int
+    """The lattice is ``side`` x ``side`` locations, spacing 3."""
+    horizon: int
+    """A little above the optimal length (set from measured optima, see docs/performance.md)."""
+    coverage: float = 0.5
+    """Relays are added until this fraction of the locations is in contact with the base."""
+    seed: int = 7
+
+    @property
+    def label(self) -> str:
+        return f"{self.uavs}u/{self.targets}t/{self.side * self.side}l"
+
+
 SCALING = [
-    (2, 3, 5),
-    (2, 3, 8),
-    (3, 4, 10),
-    (3, 6, 12),
-    (4, 8, 15),
-    (5, 10, 17),
-    (6, 12, 20),
+    Instance(2, 3, 5, horizon=10),
+    Instance(2, 3, 8, horizon=16),
+    Instance(3, 4, 10, horizon=20),
+    Instance(3, 6, 12, horizon=26),
+    Instance(4, 8, 15, horizon=28),
+    Instance(5, 10, 17, horizon=34),
+    Instance(6, 12, 20, horizon=40),
+]
+
+# Relay-to-relay offsets (in lattice steps) that keep a new relay linked to an
+# existing fixed node: two steps along an axis (6) or a knight's move (6.7).
+_LINK_OFFSETS = [
+    (dx, dy)
+    for dx in range(-2, 3)
+    for dy in range(-2, 3)
+    if max(abs(dx), abs(dy)) == 2 and (STEP * dx) ** 2 + (STEP * dy) ** 2 <= RADIO**2
 ]
 
 
-def _mission(name, uavs, targets, relays, side, horizon=40, step=3, radio=7) -> Mission:
-    points = {(x * step, y * step) for x in range(side) for y in range(side)}
-    position = {"hb": (0, 0), **relays, **targets}
-    for u in uavs:
-        position[u] = (0, 0)
-    locations = tuple(sorted(points | set(relays.values()) | set(targets.values())))
-    mission = Mission(
-        name=name,
-        source=f"<{name}>",
-        radio_range=radio,
-        move_range=step,
-        sensing_range=step,
-        horizon=horizon,
+def generated_mission(spec: Instance) -> Mission:
+    """A seeded mission shaped like the paper's, at any size.
+
+    * Locations: a ``side`` x ``side`` lattice of spacing 3 (the move range).
+    * Base in the corner (0, 0), every UAV starting at it (as in the paper).
+    * Relays: a connected network grown from the base, each new relay linked to
+      an existing fixed node and chosen (seeded, among the near-best) to cover
+      the most locations not yet in contact, until ``coverage`` of the area is
+      in contact with the base -- relays cover part of the area, as in the paper.
+    * Targets: spread over the whole area (each the farthest from the targets
+      so far among 4 random free locations), so some lie inside the relays'
+      coverage and some far outside it.
+    """
+    rng = random.Random(f"{spec.seed}/{spec.uavs}/{spec.targets}/{spec.side}")
+    points = [(x * STEP, y * STEP) for x in range(spec.side) for y in range(spec.side)]
+    lattice = set(points)
+    base: Point = (0, 0)
+
+    def cover(p: Point) -> set[Point]:
+        return {q for q in points if squared_distance(p, q) <= RADIO * RADIO}
+
+    fixed = [base]
+    covered = cover(base)
+    relays: dict[str, Point] = {}
+    while len(covered) < spec.coverage * len(points):
+        candidates = sorted(
+            {(f[0] + STEP * dx, f[1] + STEP * dy) for f in fixed for dx, dy in _LINK_OFFSETS}
+            & lattice - set(fixed)
+        )
+        gain = {c: len(cover(c) - covered) for c in candidates}
+        top = max(gain.values(), default=0)
+        if top == 0:
+            break
+        choice = rng.choice([c for c in candidates if gain[c] >= top - 1])
+        relays[f"r{len(relays) + 1}"] = choice
+        fixed.append(choice)
+        covered |= cover(choice)
+
+    free = [p for p in points if p not in fixed]
+    targets: dict[str, Point] = {}
+    for i in range(spec.targets):
+        sample = rng.sample(free, min(len(free), 4))
+        chosen = [base, *targets.values()]
+        pick = max(sample, key=lambda c: (min(squared_distance(c, q) for q in chosen), c))
+        free.remove(pick)
+        targets[f"t{i + 1}"] = pick
+
+    uavs = [f"u{i + 1}" for i in range(spec.uavs)]
+    position = {"hb": base, **relays, **targets, **{u: base for u in uavs}}
+    return Mission(
+        name=f"gen_{spec.uavs}u_{spec.targets}t_{spec.side * spec.side}l",
+        source=f"<bench {spec.label}>",
+        radio_range=RADIO,
+        move_range=STEP,
+        sensing_range=STEP,
+        horizon=spec.horizon,
         base="hb",
         relays=tuple(relays),
         targets=tuple(targets),
         uavs=tuple(uavs),
         position=position,
-        locations=locations,
+        locations=tuple(sorted(points)),
     )
-    assert neighbour_map(locations, step)  # the lattice is connected by moves
-    return mission
 
 
 def paper_mission() -> Mission:
-    """``missions/relay_failure.mission`` through the front end, else the same layout inline."""
-    path = ROOT / "missions" / "relay_failure.mission"
-    try:
-        from uavdsl.checks.api import load_checked
+    """``missions/relay_failure.mission`` through the front end."""
+    from uavdsl.checks.api import load_checked
 
-        return load_checked(path)
-    except Exception:  # the front end is another stage; the layout is spec section 7
-        relays = {"r1": (0, 6), "r2": (6, 0), "r3": (6, 6), "r4": (3, 12)}
-        relays |= {"r5": (9, 12), "r6": (12, 9), "r7": (6, 15)}
-        targets = {"t1": (12, 21), "t2": (18, 21), "t3": (21, 15)}
-        return _mission("relay_failure", ["u1", "u2"], targets, relays, 8)
+    return load_checked(ROOT / "missions" / "relay_failure.mission")
 
 
-def generated_mission(n_uavs: int, n_targets: int, side: int, seed: int = 7) -> Mission:
-    """A seeded lattice: relays on a chain from the base, targets in the far half."""
-    rng = random.Random(seed * 1000 + n_uavs * 100 + n_targets * 10 + side)
-    extent = (side - 1) * 3
-    relays = {}
-    for i, k in enumerate(range(6, extent // 2 + 1, 6)):
-        relays[f"r{2 * i + 1}"] = (k, 0)
-        relays[f"r{2 * i + 2}"] = (0, k)
-    far = [(x * 3, y * 3) for x in range(side) for y in range(side) if x + y >= side - 1]
-    targets = {f"t{i + 1}": p for i, p in enumerate(rng.sample(far, n_targets))}
-    uavs = [f"u{i + 1}" for i in range(n_uavs)]
-    return _mission(f"gen_{n_uavs}u_{n_targets}t_{side * side}l", uavs, targets, relays, side)
+def describe(mission: Mission) -> dict:
+    """What makes an instance hard: size, relay coverage, the compiler's length bound."""
+    covered = base_contact_locations(mission)
+    program = compile_mission(mission, "aware")
+    return {
+        "locations": len(mission.locations),
+        "uavs": len(mission.uavs),
+        "targets": len(mission.targets),
+        "relays": len(mission.relays),
+        "covered": round(len(covered) / len(mission.locations), 2),
+        "targets_covered": sum(mission.position[t] in covered for t in mission.targets),
+        "length_bound": program.length_bound,
+        "horizon": mission.horizon,
+    }
 
 
-def run(program, mission, cap: float) -> dict:
-    best, stats = solve_program(program, time_limit=cap)
-    out = {
+def picture(mission: Mission) -> str:
+    """The layout, north up: B base, R relay, T target, ``:`` in contact with the base."""
+    xs = sorted({p[0] for p in mission.locations})
+    ys = sorted({p[1] for p in mission.locations})
+    covered = base_contact_locations(mission)
+    mark = {p: ":" for p in covered}
+    mark |= {mission.position[r]: "R" for r in mission.relays}
+    mark |= {mission.position[t]: "T" for t in mission.targets}
+    mark[mission.position[mission.base]] = "B"
+    return "\n".join(" ".join(mark.get((x, y), ".") for x in xs) for y in reversed(ys))
+
+
+def run(program: Program, mission: Mission, cap: float, profile: bool = False, options=()) -> dict:
+    """Solve one encoding of one instance within ``cap`` seconds; check the plan found."""
+    reports: list[Progress] = []
+    best, stats = solve_program(program, time_limit=cap, progress=reports.append, options=options)
+    out: dict = {
         "first_plan": stats.first_plan_time,
         "optimum": stats.total_time if stats.optimal else None,
         "optimal": stats.optimal,
         "atoms": stats.atoms,
         "rules": stats.rules,
         "horizon": stats.horizon,
+        "ground_time": round(stats.ground_time, 3),
+        "solve_time": round(stats.solve_time, 3),
         "total_time": stats.total_time,
     }
     if best.symbols:
-        m = decode_plan(mission, program, best.symbols, optimal=stats.optimal).metrics
-        out["length"], out["staleness"] = m.length, m.staleness
+        plan = decode_plan(mission, program, best.symbols, optimal=stats.optimal)
+        check = check_plan(mission, plan)
+        assert check.valid, (mission.name, program.modules, check.to_dict())
+        out["length"], out["staleness"] = plan.metrics.length, plan.metrics.staleness
     else:
         out["length"] = out["staleness"] = None
+    if profile:
+        out["horizons"] = [
+            {"horizon": r.horizon, "status": r.status, "elapsed": round(r.elapsed, 3)}
+            for r in reports
+        ]
+        _print_profile(program, reports)
     return out
+
+
+def _print_profile(program: Program, reports: list[Progress]) -> None:
+    name = "baseline" if program.length_bound is None else "uavdsl"
+    previous = 0.0
+    slow = []
+    for r in reports:
+        if r.elapsed - previous >= 0.05 or r.status != "unsat":
+            slow.append(f"h{r.horizon} {r.status} {r.elapsed - previous:.2f}s")
+        previous = r.elapsed
+    print(f"    {name}: " + ", ".join(slow or ["every horizon < 0.05 s"]))
+
+
+def _without(program: Program, what: str, tmp: Path) -> Program:
+    """The full encoding minus one optimization (for ``--ablation``), never changing the optimum.
+
+    ``unique``: planning.lp without the exactly-one-location constraint;
+    ``refuted``: without the "earlier horizons were refuted" constraint;
+    ``tie-break``: without the contact tie-break; ``bound``: the per-target
+    bound of before (``max_t min_u dist(u, t)``) instead of lint's delivery
+    bounds and the pigeonhole bound.
+    """
+    facts, modules = program.facts, program.modules
+    bound = program.length_bound
+    if what == "unique":
+        planning = next(m for m in modules if m.name == "planning.lp")
+        text = planning.read_text(encoding="utf-8")
+        rule = ":- uav(U), not 1 { h(at(U,L),t) } 1."
+        assert rule in text
+        tmp.mkdir(parents=True, exist_ok=True)
+        copy = tmp / "planning.lp"
+        copy.write_text(text.replace(rule, ""), encoding="utf-8")
+        modules = tuple(copy if m == planning else m for m in modules)
+    elif what == "refuted":
+        facts = facts.replace("first_objective(length).", "")
+    elif what == "tie-break":
+        facts = facts.replace("tie_break(contact).", "")
+    elif what == "bound":
+        mission = program_mission[program.mission]
+        sites = [mission.position[t] for t in mission.targets]
+        reach = earliest_arrival(mission, [mission.position[u] for u in mission.uavs])
+        bound = max((reach[p] for p in sites), default=0)
+        facts = facts.replace(f"length_bound({program.length_bound}).", f"length_bound({bound}).")
+    else:
+        raise ValueError(what)
+    return replace(program, facts=facts, modules=modules, length_bound=bound)
+
+
+ABLATIONS = ("unique", "refuted", "tie-break", "bound")
+program_mission: dict[str, Mission] = {}
+
+
+def ablation(instances, cap: float) -> list[dict]:
+    """Each optimization switched off in turn, same run: what it buys, as time ratios."""
+    rows = []
+    tmp = Path(tempfile.mkdtemp(prefix="uavdsl-ablation-"))
+    print(
+        f"{'instance':<12} {'variant':<14} {'L*':>3} {'S*':>3} {'first':>6} {'opt':>6} {'ratio':>6}"
+    )
+    for label, mission, _ in instances:
+        program_mission[mission.name] = mission
+        full = compile_mission(mission, "aware")
+        results = {"full": run(full, mission, cap)}
+        for what in ABLATIONS:
+            results[f"-{what}"] = run(_without(full, what, tmp), mission, cap)
+        ref = results["full"]["optimum"]
+        for variant, r in results.items():
+            ratio = None if ref is None or r["optimum"] is None else r["optimum"] / ref
+            print(
+                f"{label:<12} {variant:<14} {_fmt(r['length']):>3} {_fmt(r['staleness']):>3}"
+                f" {_fmt(r['first_plan']):>6} {_fmt(r['optimum']):>6}"
+                f" {'-' if ratio is None else f'{ratio:.1f}x':>6}"
+            )
+            rows.append({"instance": label, "variant": variant, **r, "ratio": ratio})
+        sys.stdout.flush()
+    return rows
 
 
 def _fmt(x) -> str:
@@ -121,43 +299,63 @@ def _fmt(x) -> str:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--cap", type=float, default=30.0, help="seconds per encoding and instance")
-    parser.add_argument("--quick", action="store_true", help="only the three smallest instances")
+    parser.add_argument("--quick", action="store_true", help="only the four smallest instances")
+    parser.add_argument("--only", action="append", help="only this instance label (repeatable)")
+    parser.add_argument("--no-baseline", action="store_true", help="skip the baseline encoding")
+    parser.add_argument("--profile", action="store_true", help="time per horizon")
+    parser.add_argument("--instances", action="store_true", help="describe the instances only")
+    parser.add_argument(
+        "--ablation", action="store_true", help="switch each optimization off in turn"
+    )
+    parser.add_argument(
+        "--clingo", action="append", default=[], help="extra clingo option for our encoding"
+    )
     args = parser.parse_args(argv)
 
-    instances = [("paper", paper_mission())]
-    scaling = SCALING[:3] if args.quick else SCALING
-    instances += [(f"{u}u/{t}t/{s * s}l", generated_mission(u, t, s)) for u, t, s in scaling]
+    specs = SCALING[:3] if args.quick else SCALING
+    instances = [("paper", paper_mission(), None)]
+    instances += [(s.label, generated_mission(s), s) for s in specs]
+    if args.only:
+        instances = [i for i in instances if i[0] in args.only]
+
+    if args.ablation:
+        rows = ablation(instances, args.cap)
+        if not args.only:
+            out = RESULTS.with_name("planner-ablation.json")
+            out.write_text(json.dumps({"cap_seconds": args.cap, "rows": rows}, indent=2) + "\n")
+            print(f"\nwrote {out.relative_to(ROOT)}")
+        return 0
+
+    if args.instances:
+        for label, mission, _ in instances:
+            print(f"{label}: {describe(mission)}")
+            print(picture(mission), end="\n\n")
+        return 0
 
     rows = []
-    for label, mission in instances:
-        ours = run(compile_mission(mission, "aware"), mission, args.cap)
-        base = run(compile_baseline(mission), mission, args.cap)
-        if ours["optimal"] and base["optimal"]:
-            assert (ours["length"], ours["staleness"]) == (base["length"], base["staleness"]), (
-                label,
-                ours,
-                base,
-            )
-        if ours["optimum"] is not None:
-            ref = base["optimum"] if base["optimum"] is not None else None
-            speedup = None if ref is None else ref / ours["optimum"]
-            capped = ref is None
+    for label, mission, spec in instances:
+        ours = run(compile_mission(mission, "aware"), mission, args.cap, args.profile, args.clingo)
+        if args.no_baseline:
+            base = None
         else:
-            speedup, capped = None, False
+            base = run(compile_baseline(mission), mission, args.cap, args.profile)
+        if base is not None and ours["optimal"] and base["optimal"]:
+            same = (ours["length"], ours["staleness"]) == (base["length"], base["staleness"])
+            assert same, (label, ours, base)
         row = {
             "instance": label,
-            "uavs": len(mission.uavs),
-            "targets": len(mission.targets),
-            "locations": len(mission.locations),
+            "parameters": None if spec is None else asdict(spec),
+            **describe(mission),
             "ours": ours,
             "baseline": base,
-            "speedup": speedup,
-            "baseline_capped": capped,
+            **_speedups(ours, base, args.cap),
         }
         rows.append(row)
-        _print_row(row, args.cap)
+        _print_row(row)
         sys.stdout.flush()
 
+    if args.only or args.no_baseline or args.clingo:
+        return 0
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     doc = {"cap_seconds": args.cap, "generated": time.strftime("%Y-%m-%d"), "rows": rows}
     RESULTS.write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
@@ -165,29 +363,50 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def _speedups(ours: dict, base: dict | None, cap: float) -> dict:
+    """Baseline time / our time, for the first plan and for the proven optimum.
+
+    When the baseline hit the cap and we did not, the ratio is a lower bound
+    (``cap / ours``), flagged ``*_at_least``; when we hit the cap, there is none.
+    """
+    out: dict = {}
+    for key in ("first_plan", "optimum"):
+        mine = ours[key]
+        theirs = None if base is None else base[key]
+        if mine is None or base is None:
+            out[f"speedup_{key}"], out[f"speedup_{key}_at_least"] = None, False
+        elif theirs is None:
+            out[f"speedup_{key}"], out[f"speedup_{key}_at_least"] = cap / mine, True
+        else:
+            out[f"speedup_{key}"], out[f"speedup_{key}_at_least"] = theirs / mine, False
+    return out
+
+
 _HEADER = (
-    f"{'instance':<14} {'L*':>3} {'S*':>3} {'atoms':>8} {'rules':>8} {'first':>6} {'opt':>6}"
-    f" | {'atoms':>8} {'rules':>8} {'first':>6} {'opt':>6} | {'speed-up':>8}"
+    f"{'instance':<12} {'H':>3} {'L*':>3} {'S*':>3} {'atoms':>7} {'rules':>7} {'first':>6}"
+    f" {'opt':>6} | {'atoms':>7} {'rules':>8} {'first':>6} {'opt':>6} | {'first':>7} {'opt':>7}"
 )
 
 
-def _print_row(row: dict, cap: float) -> None:
+def _ratio(row: dict, key: str) -> str:
+    value = row[f"speedup_{key}"]
+    if value is None:
+        return "-"
+    return f"{'>' if row[f'speedup_{key}_at_least'] else ''}{value:.0f}x"
+
+
+def _print_row(row: dict) -> None:
     if not hasattr(_print_row, "done"):
-        print(f"{'':<22}uavdsl encoding{'':<22}| baseline encoding{'':<17}|")
+        print(f"{'':<21}uavdsl encoding{'':<16}| baseline encoding{'':<16}| speed-up")
         print(_HEADER)
         _print_row.done = True  # type: ignore[attr-defined]
-    o, b = row["ours"], row["baseline"]
-    if row["speedup"] is not None:
-        speed = f"{row['speedup']:.1f}x"
-    elif row["baseline_capped"]:
-        speed = f">{cap / o['optimum']:.0f}x"
-    else:
-        speed = "-"
+    o, b = row["ours"], row["baseline"] or {}
     print(
-        f"{row['instance']:<14} {_fmt(o['length']):>3} {_fmt(o['staleness']):>3}"
-        f" {o['atoms']:>8} {o['rules']:>8} {_fmt(o['first_plan']):>6} {_fmt(o['optimum']):>6}"
-        f" | {b['atoms']:>8} {b['rules']:>8} {_fmt(b['first_plan']):>6} {_fmt(b['optimum']):>6}"
-        f" | {speed:>8}"
+        f"{row['instance']:<12} {row['horizon']:>3} {_fmt(o['length']):>3}"
+        f" {_fmt(o['staleness']):>3} {o['atoms']:>7} {o['rules']:>7} {_fmt(o['first_plan']):>6}"
+        f" {_fmt(o['optimum']):>6} | {b.get('atoms', '-'):>7} {b.get('rules', '-'):>8}"
+        f" {_fmt(b.get('first_plan')):>6} {_fmt(b.get('optimum')):>6}"
+        f" | {_ratio(row, 'first_plan'):>7} {_ratio(row, 'optimum'):>7}"
     )
 
 

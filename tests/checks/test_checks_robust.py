@@ -6,8 +6,8 @@ import re
 from pathlib import Path
 
 from hypothesis import given, settings
-from hypothesis import strategies as st
 
+from tests.checks.mangle import mangled
 from uavdsl.checks.lint import lint
 from uavdsl.checks.resolve import check
 from uavdsl.grammar.loader import load_text
@@ -26,30 +26,6 @@ def _inlined(path: Path) -> str:
 
 
 SOURCES = [_inlined(p) for p in sorted(MISSIONS.glob("*.mission"))]
-NAMES = ["hb", "r1", "r5", "t1", "t2", "u1", "u2", "w1", "east", "zz", "length"]
-NUMBERS = ["0", "-1", "3", "7", "50", "51", "999999", "1000001", "-1000001"]
-
-
-@st.composite
-def mutated(draw) -> str:
-    lines = draw(st.sampled_from(SOURCES)).splitlines()
-    for _ in range(draw(st.integers(1, 4))):
-        i = draw(st.integers(0, len(lines) - 1))
-        op = draw(st.sampled_from(["drop", "copy", "swap", "name", "number"]))
-        if op == "drop":
-            del lines[i]
-        elif op == "copy":
-            lines.insert(draw(st.integers(0, len(lines))), lines[i])
-        elif op == "swap":
-            j = draw(st.integers(0, len(lines) - 1))
-            lines[i], lines[j] = lines[j], lines[i]
-        else:
-            pattern = r"\b[a-z_][a-z0-9_]*\d\b|\bhb\b" if op == "name" else r"-?\b\d+\b"
-            value = draw(st.sampled_from(NAMES if op == "name" else NUMBERS))
-            lines[i] = re.sub(pattern, value, lines[i], count=1)
-        if not lines:
-            lines = ["mission m"]
-    return "\n".join(lines) + "\n"
 
 
 def test_the_inlined_sources_are_valid_missions() -> None:
@@ -59,7 +35,7 @@ def test_the_inlined_sources_are_valid_missions() -> None:
 
 
 @settings(max_examples=150, deadline=None)
-@given(mutated())
+@given(mangled(SOURCES))
 def test_a_mutated_mission_gives_a_mission_or_located_errors(text: str) -> None:
     result = check(load_text(text, "m.mission"))
     has_errors = any(d.is_error for d in result.diagnostics)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import pathlib
 from pathlib import Path
 
@@ -141,6 +142,52 @@ def test_an_unreadable_file_exits_2(files: Path, monkeypatch) -> None:
     result = invoke("validate", "clean.mission")
     assert result.exit_code == 2
     assert result.stderr.startswith("uavdsl: error: clean.mission: ")
+
+
+def test_a_root_that_cannot_be_read_exits_2_even_after_discovery(files: Path, monkeypatch) -> None:
+    # Discovery saw the file; the loader then finds it gone: the tool could not run.
+    real_stat = os.stat
+    seen: list[str] = []
+
+    def vanishing(path, *args, **kwargs):
+        if str(path).endswith("clean.mission"):
+            seen.append(str(path))
+            if len(seen) > 1:  # discovery's stat succeeds, the loader's does not
+                raise FileNotFoundError(2, "No such file or directory", str(path))
+        return real_stat(path, *args, **kwargs)
+
+    monkeypatch.setattr(os, "stat", vanishing)
+    result = invoke("validate", "clean.mission")
+    assert result.exit_code == 2
+    assert result.stderr == "uavdsl: error: clean.mission: no such file: `clean.mission`\n"
+
+
+def test_a_root_including_a_directory_exits_1_with_e024_at_the_include(files: Path) -> None:
+    (files / "sub.mission").mkdir()
+    (files / "main.mission").write_text(CLEAN + 'include "sub.mission"\n', encoding="utf-8")
+    result = invoke("validate", "--format", "json", "main.mission")
+    assert result.exit_code == 1
+    found = [(d["code"], d["file"], d["line"], d["column"]) for d in json.loads(result.stdout)]
+    assert found == [("E024", "main.mission", 7, 1)]
+    assert "uavdsl: error" not in result.stderr
+
+
+def test_a_root_including_an_unreadable_file_exits_1(files: Path, monkeypatch) -> None:
+    (files / "main.mission").write_text(CLEAN + 'include "locked.mission"\n', encoding="utf-8")
+    (files / "locked.mission").write_text("horizon 9\n", encoding="utf-8")
+    real_open = open
+
+    def refuse(path, *args, **kwargs):
+        if str(path).endswith("locked.mission"):
+            raise PermissionError(13, "Permission denied", str(path))
+        return real_open(path, *args, **kwargs)
+
+    monkeypatch.setattr("builtins.open", refuse)
+    result = invoke("lint", "main.mission")
+    assert result.exit_code == 1
+    assert result.stdout.startswith(
+        "main.mission:7:1: E024 cannot read `locked.mission`: permission denied\n"
+    )
 
 
 def test_a_bad_option_exits_2(files: Path) -> None:

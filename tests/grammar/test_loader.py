@@ -292,6 +292,25 @@ def test_an_included_directory(project: Path) -> None:
     assert codes(load("main.mission")) == [("E024", "main.mission:1:1")]
 
 
+def test_only_an_unreadable_root_is_flagged_as_unreadable(
+    project: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # The flag tells "there is no mission to check" (a tool cannot run) from a
+    # problem in a mission that was read, even when both have the code E024.
+    (project / "dir.mission").mkdir()
+    write(project, {"main.mission": VALID + 'include "dir.mission"\n', "bin.mission": b"\0"})
+    for missing in ("nothing.mission", "dir.mission", "/dev/zero"):
+        loaded = load(missing)
+        assert loaded.unreadable_root is not None
+        assert loaded.unreadable_root == loaded.diagnostics[0]
+    including = load("main.mission")
+    assert codes(including) == [("E024", "main.mission:7:1")]
+    assert including.unreadable_root is None
+    assert load("bin.mission").unreadable_root is None  # read, then refused: E002
+    monkeypatch.setattr(limits, "MAX_FILE_BYTES", 10)
+    assert load("main.mission").unreadable_root is None  # refused by size: E004
+
+
 def test_an_included_file_may_be_empty(project: Path) -> None:
     write(project, {"main.mission": VALID + 'include "e.mission"\n', "e.mission": "# later\n"})
     assert load("main.mission").diagnostics == ()

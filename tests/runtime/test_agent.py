@@ -164,3 +164,41 @@ def test_a_uav_seen_where_the_plan_never_takes_it_moved_unpredictably():
     decisions = _watch(_two_uavs([Event(1, "divert", ("u2",), place=(0, 0))]), 3)
     explained = [d.explanation for d in decisions if d.explanation]
     assert explained and explained[0] == ("unpredictable(u2)",)
+
+
+def _fly_the_line(events, steps):
+    """u1 flies the line mission's plan for ``steps`` steps; its agent and its decisions."""
+    m = _line_mission(events=events)
+    world = GroundTruth(m)
+    agent = Agent(brief(m, _plan(m, {"u1": tuple((x, 0) for x in range(7))}, 6), "u1"))
+    decisions = []
+    for _ in range(steps):
+        decisions.append(agent.decide(world.observe("u1")))
+        world.advance({"u1": decisions[-1].move_to})
+    return agent, decisions
+
+
+def test_a_reality_check_that_the_last_model_answers_needs_no_solver_call():
+    agent, _ = _fly_the_line((), 7)
+    checks = [c for c in agent.reasoner.calls if c.function == "unexpected"]
+    # The first check solves; every later step went as the model predicted.
+    assert len(checks) == 1 and agent.reasoner.witnessed == 6
+
+
+def test_an_observation_the_last_model_did_not_predict_is_checked_by_the_solver():
+    agent, decisions = _fly_the_line([Event(3, "fail", ("r1",))], 4)
+    assert decisions[3].explanation == ("break(r1)",)
+    assert [c.step for c in agent.reasoner.calls if c.function == "unexpected"][:2] == [0, 3]
+
+
+def test_the_domain_is_ground_only_as_far_as_needed_and_extended_for_a_longer_plan():
+    m = _line_mission()
+    path = tuple((x, 0) for x in range(7))
+    r = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path}, bound=0)
+    assert r.bound < m.horizon
+    world = GroundTruth(m)
+    r.observe(world.observe("u1"))
+    outcome = r.compute_plan(0)
+    # Six moves are needed: more steps than the first grounding had, so it grew.
+    assert outcome is not None and outcome.reaches_goal and outcome.received == {"t1": 6}
+    assert r.bound >= 6

@@ -46,7 +46,9 @@ def test_paper_mission_plan_is_optimal_and_checks() -> None:
     # Two UAVs, three targets out of the relays' reach: the aware plan needs both.
     assert result.stats.horizon == result.plan.metrics.length
     assert result.stats.atoms > 0 and result.stats.rules > 0
-    assert result.stats.solve_calls == result.stats.horizon + 1
+    # Horizons below the compiler's length bound are refuted without a solve call.
+    assert result.program.length_bound is not None
+    assert result.stats.solve_calls == result.stats.horizon + 1 - result.program.length_bound
 
 
 def test_progress_reports_every_horizon_in_order() -> None:
@@ -96,12 +98,13 @@ def test_time_limit_during_a_long_solve_is_not_optimal() -> None:
 
 
 def test_too_short_horizon_names_the_bound_and_suggests_a_horizon() -> None:
+    # One UAV, radio range 1: out to x = 4 (step 4) and back into contact at x = 1 (step 7)
     mission = line_mission(4, targets={"t1": 4}, horizon=3)
     with pytest.raises(NoPlan, match="no plan reaches the goal within horizon 3") as info:
         plan_mission(mission, "aware")
     assert not info.value.timed_out
-    assert any("at least 4 steps" in c for c in info.value.causes)
-    assert info.value.suggestion == "raise the horizon to at least 4"
+    assert any("at least 7 steps" in c for c in info.value.causes)
+    assert info.value.suggestion == "raise the horizon to at least 7"
 
 
 def test_unreachable_target_is_named_as_the_cause() -> None:

@@ -34,11 +34,7 @@ __all__ = [
     "check_file",
     "load_checked",
     "CheckedMissionError",
-    "UNREADABLE_CODE",
 ]
-
-UNREADABLE_CODE = "E024"
-"""The loader's code for a file it could not read: for a root, the tool could not run."""
 
 MISSION_SUFFIX = ".mission"
 
@@ -175,13 +171,6 @@ def check_file(path: str | os.PathLike[str], *, lint: bool = False) -> FileRepor
     return _report(load(os.fspath(path)), lint)
 
 
-def _unreadable_root(loaded: LoadedMission) -> Diagnostic | None:
-    """The loader's diagnostic saying the root itself could not be read, if it says so."""
-    if loaded.root in loaded.sources:
-        return None
-    return next((d for d in loaded.diagnostics if d.code == UNREADABLE_CODE), None)
-
-
 def analyze(paths: Iterable[str | os.PathLike[str]], *, lint: bool = False) -> Report:
     """Load, check and (with ``lint``) lint every mission under ``paths``.
 
@@ -194,9 +183,10 @@ def analyze(paths: Iterable[str | os.PathLike[str]], *, lint: bool = False) -> R
     loads = [load(p) for p in candidates]
     usable = []
     for lm in loads:
-        unreadable = _unreadable_root(lm)
-        if unreadable is not None:
-            problems.append(PathProblem(lm.root, unreadable.message))
+        # The loader says whether it could read the root at all; an E024 at an
+        # `include` line of a root it did read is a problem in the mission (exit 1).
+        if lm.unreadable_root is not None:
+            problems.append(PathProblem(lm.root, lm.unreadable_root.message))
         else:
             usable.append(lm)
     files = tuple(_report(lm, lint) for lm in _roots(usable))

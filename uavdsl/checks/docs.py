@@ -41,7 +41,9 @@ limits, `E9xx` inputs of `uavdsl render` other than the mission, `W1xx` lint.
 - Exit codes: `0` nothing found (for `lint`, warnings do not count unless
   `--strict` is given); `1` problems found; `2` the tool could not run (a path
   that does not exist, cannot be read or is not a file or directory, a
-  directory without `.mission` files, a bad option, an internal error).
+  directory without `.mission` files, a bad option, an internal error). Only a
+  mission file given (or found) itself counts: an `include` that names a
+  directory or an unreadable file is an E024 at the `include` line, exit `1`.
 
 ## Output formats
 

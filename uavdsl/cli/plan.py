@@ -20,8 +20,8 @@ import typer
 import yaml
 
 from uavdsl.cli.app import app
+from uavdsl.cli.common import CannotRun, exit_cannot_run, load_mission
 from uavdsl.compile import STRATEGIES, compile_mission
-from uavdsl.diagnostics import MissionError
 from uavdsl.model import Mission
 from uavdsl.plan import Metrics, Plan
 from uavdsl.solve import NoPlan, PlanResult, Progress, plan_mission
@@ -49,24 +49,6 @@ class PlanFormat(enum.StrEnum):
     YAML = "yaml"
 
 
-class _CannotRun(Exception):
-    """A reason the command cannot run, already worded for the user."""
-
-
-def _load_mission(path: Path) -> Mission:
-    """The checked mission through the front end; diagnostics become a :class:`_CannotRun`."""
-    from uavdsl.checks import render
-    from uavdsl.checks.api import load_checked
-
-    try:
-        return load_checked(path)
-    except MissionError as exc:
-        sources = getattr(exc, "sources", None)
-        raise _CannotRun(render.text(exc.diagnostics, sources).rstrip("\n")) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise _CannotRun(f"{path}: cannot read the mission: {exc}") from None
-
-
 @app.command("compile")
 def compile_command(
     mission_file: Annotated[Path, typer.Argument(help="The .mission file.")],
@@ -84,13 +66,11 @@ def compile_command(
 ) -> None:
     """Compile a mission to ASP: print the instance facts and the domain modules to load."""
     if strategy is StrategyChoice.ALL:
-        typer.echo("uavdsl compile: --strategy all is for 'plan'; pick one strategy", err=True)
-        raise typer.Exit(2)
+        exit_cannot_run("uavdsl compile: --strategy all is for 'plan'; pick one strategy")
     try:
-        program = compile_mission(_load_mission(mission_file), strategy.value)
-    except _CannotRun as exc:
-        typer.echo(str(exc), err=True)
-        raise typer.Exit(2) from None
+        program = compile_mission(load_mission(mission_file), strategy.value)
+    except CannotRun as exc:
+        exit_cannot_run(exc)
     if output is None:
         typer.echo(program.facts, nl=False)
         typer.echo("% modules (load them with the facts above):")
@@ -105,8 +85,7 @@ def compile_command(
             shutil.copyfile(module, output / module.name)
         (output / "README.txt").write_text(_readme(program.mission, program.strategy, command))
     except OSError as exc:
-        typer.echo(f"{output}: cannot write the program: {exc}", err=True)
-        raise typer.Exit(2) from None
+        exit_cannot_run(f"{output}: cannot write the program: {exc}")
     typer.echo(f"wrote {output}/instance.lp and {len(program.modules)} modules; run:\n  {command}")
 
 
@@ -167,10 +146,9 @@ def plan_command(
     Exit 0: plan found (also when not proven optimal); 1: no plan; 2: cannot run.
     """
     try:
-        mission = _load_mission(mission_file)
-    except _CannotRun as exc:
-        typer.echo(str(exc), err=True)
-        raise typer.Exit(2) from None
+        mission = load_mission(mission_file)
+    except CannotRun as exc:
+        exit_cannot_run(exc)
     show = _progress_printer(sys.stderr.isatty() if progress is None else progress)
     strategies = STRATEGIES if strategy is StrategyChoice.ALL else (strategy.value,)
     results: dict[str, PlanResult | NoPlan] = {}
@@ -199,8 +177,7 @@ def plan_command(
         try:
             output.write_text(_serialize(document, fmt), encoding="utf-8")
         except OSError as exc:
-            typer.echo(f"{output}: cannot write the plan: {exc}", err=True)
-            raise typer.Exit(2) from None
+            exit_cannot_run(f"{output}: cannot write the plan: {exc}")
     if output_format is PlanFormat.TEXT:
         typer.echo(text, nl=False)
     else:

@@ -15,11 +15,12 @@ from __future__ import annotations
 
 import re
 from collections import defaultdict, deque
-from collections.abc import Iterable, Iterator, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
+from uavdsl.compile.bounds import length_lower_bound
 from uavdsl.compile.terms import name_term, point_term
 from uavdsl.model import Mission, Point, squared_distance
 
@@ -126,14 +127,14 @@ def shortest_distances(mission: Mission, source: Point) -> dict[Point, int]:
 def compile_mission(mission: Mission, strategy: str = "aware") -> Program:
     """Compile a checked mission for one strategy (``aware``, ``optimistic``, ``unaware``)."""
     modules = strategy_modules(strategy)
-    bound = _length_bound(mission, strategy)
+    bound = length_lower_bound(mission, strategy)
     writer = _FactWriter()
     _header(writer, mission, strategy, modules, bound)
     _objects(writer, mission)
     _geometry(writer, mission)
     if strategy == "aware":
         _radio(writer, mission)
-    _planning(writer, mission, bound)
+    _planning(writer, mission, bound, strategy)
     return Program(
         mission=mission.name,
         strategy=strategy,
@@ -319,37 +320,15 @@ def twins(mission: Mission) -> list[tuple[str, str]]:
     return pairs
 
 
-def _length_bound(mission: Mission, strategy: str) -> int | None:
-    """A lower bound on the length of any plan; ``None`` when a target is unreachable.
-
-    Every picture must be taken: some UAV must reach the target, so the length
-    is at least ``max_t min_u dist(u, t)``. Without radio (``unaware``) the
-    picture must also be flown to the base: ``max_t min_u dist(u, t) + dist(t, base)``.
-    """
-    starts: Mapping[str, dict[Point, int]] = {}
-    for u in mission.uavs:
-        p = mission.position[u]
-        if p not in starts:
-            starts[p] = shortest_distances(mission, p)  # type: ignore[index]
-    home = shortest_distances(mission, mission.position[mission.base])
-    bound = 0
-    for t in mission.targets:
-        tp = mission.position[t]
-        back = home.get(tp) if strategy == "unaware" else 0
-        if back is None:
-            return None
-        reach = [d[tp] for d in starts.values() if tp in d]  # type: ignore[union-attr]
-        if not reach:
-            return None
-        bound = max(bound, min(reach) + back)
-    return bound
-
-
-def _planning(w: _FactWriter, mission: Mission, bound: int | None) -> None:
+def _planning(w: _FactWriter, mission: Mission, bound: int | None, strategy: str) -> None:
     w.comment("planning: objective priorities (higher first), length bound, twins")
     n = len(mission.objectives)
     for i, objective in enumerate(mission.objectives):
         w.fact("objective", objective, n - i)
+    w.fact("first_objective", tuple(mission.objectives)[0])
+    if strategy == "aware":
+        w.comment("tie-break between equally good plans: fewest UAV steps out of contact")
+        w.fact("tie_break", "contact")
     if bound is None:
         w.comment("a target cannot be reached by any UAV: no horizon can succeed")
     w.fact("length_bound", mission.horizon + 1 if bound is None else bound)

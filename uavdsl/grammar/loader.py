@@ -50,6 +50,13 @@ class LoadedMission:
     sources: Mapping[str, str]
     includes: Mapping[str, tuple[str, ...]]
     diagnostics: tuple[Diagnostic, ...] = field(default=())
+    unreadable_root: Diagnostic | None = None
+    """Set when the root file itself could not be read at all (missing, a directory,
+    not a regular file, an operating-system error): then there is no mission to
+    check, and a tool should say it could not run rather than report a problem in
+    the mission. One of ``diagnostics``. ``None`` when the root was read, even if
+    its bytes were then refused (binary, not UTF-8, too large) or an include
+    failed: those are problems in the mission."""
 
     @property
     def ok(self) -> bool:
@@ -149,6 +156,7 @@ class _Loader:
         self.names: dict[str, str] = {}  # real path -> the name used in spans
         self.tree = ""  # the real directory that included files must stay inside
         self.file_count = 0
+        self.unreadable_root: Diagnostic | None = None
 
     def report(
         self,
@@ -167,6 +175,7 @@ class _Loader:
             sources=MappingProxyType(dict(self.sources)),
             includes=MappingProxyType({k: tuple(v) for k, v in self.includes.items()}),
             diagnostics=tuple(self.diagnostics),
+            unreadable_root=self.unreadable_root,
         )
 
     def run(self) -> LoadedMission:
@@ -188,20 +197,25 @@ class _Loader:
 
     def read(self, path: str, shown: str, where: Span, *, is_root: bool) -> str | None:
         """The decoded text of one file, or None after reporting why not."""
-        missing_code = "E024" if is_root else "E020"
+
+        def unreadable(code: str, message: str) -> None:
+            self.report(code, message, where)
+            if is_root:
+                self.unreadable_root = self.diagnostics[-1]
+
         try:
             info = os.stat(path)
         except FileNotFoundError:
-            self.report(missing_code, f"no such file: `{shown}`", where)
+            unreadable("E024" if is_root else "E020", f"no such file: `{shown}`")
             return None
         except (OSError, ValueError) as error:
-            self.report("E024", f"cannot read `{shown}`: {_reason(error)}", where)
+            unreadable("E024", f"cannot read `{shown}`: {_reason(error)}")
             return None
         if stat.S_ISDIR(info.st_mode):
-            self.report("E024", f"`{shown}` is a directory, not a mission file", where)
+            unreadable("E024", f"`{shown}` is a directory, not a mission file")
             return None
         if not stat.S_ISREG(info.st_mode):
-            self.report("E024", f"`{shown}` is not a regular file", where)
+            unreadable("E024", f"`{shown}` is not a regular file")
             return None
         if info.st_size > limits.MAX_FILE_BYTES:
             self.report(
@@ -214,7 +228,7 @@ class _Loader:
             with open(path, "rb") as handle:
                 data = handle.read(limits.MAX_FILE_BYTES + 1)
         except OSError as error:
-            self.report("E024", f"cannot read `{shown}`: {_reason(error)}", where)
+            unreadable("E024", f"cannot read `{shown}`: {_reason(error)}")
             return None
         if len(data) > limits.MAX_FILE_BYTES:  # the file grew after stat
             self.report("E004", f"`{shown}` is larger than {limits.MAX_FILE_BYTES} bytes", where)

@@ -1,7 +1,11 @@
 """The loaded mission grammar: the Lark parser, its post-lexer and the keyword table.
 
 The grammar text lives in ``mission.lark`` (package data) and is compiled once
-per process (:func:`mission_parser` is cached). The post-lexer is where the
+per process (:func:`mission_parser` is cached) into Lark's LALR(1) parser in
+tree-less mode: the AST is built by the callbacks of
+:mod:`uavdsl.grammar.build` during the parse. Its lexer is
+:class:`~uavdsl.grammar.lexer.MissionLexer`, an equivalent of Lark's contextual
+lexer that takes about half its time per token. The post-lexer is where the
 language's line structure and lexical limits live, because they concern the
 token stream rather than the tree:
 
@@ -27,8 +31,11 @@ from importlib import resources
 
 from lark import Lark, Token
 from lark.lark import PostLex
+from lark.lexer import Lexer
 
 from uavdsl import limits
+from uavdsl.grammar.build import AstBuilder
+from uavdsl.grammar.lexer import MissionLexer
 
 __all__ = [
     "KEYWORDS",
@@ -37,6 +44,7 @@ __all__ = [
     "NAME_PATTERN",
     "TokenProblem",
     "mission_parser",
+    "build_parser",
     "keyword_terminals",
 ]
 
@@ -91,37 +99,43 @@ class _LinePostLexer(PostLex):
         self.keywords: dict[str, str] = {}
 
     def process(self, stream: Iterator[Token]) -> Iterator[Token]:
+        # The hot loop of the front end (one pass per token): names bound locally,
+        # the common token kinds tested first, no allocation unless a word is a
+        # keyword spelled where only a name was lexed.
+        keywords = self.keywords
+        max_name, max_digits = limits.MAX_NAME_LENGTH, limits.MAX_INT_DIGITS
         depth = 0
-        previous: Token | None = None
+        previous = ""  # the type of the last token passed on ("" before the first)
         for token in stream:
             kind = token.type
-            if kind == "_NL":
-                if depth > 0 or previous is None or previous.type in ("COMMA", "_NL"):
+            if kind == "NAME":
+                keyword = keywords.get(token.value)
+                if keyword is not None:
+                    token = Token.new_borrow_pos(keyword, token.value, token)
+                    kind = keyword
+                elif len(token.value) > max_name:
+                    _name_too_long(token)
+            elif kind == "_NL":
+                if depth or previous in ("", "COMMA", "_NL"):
                     continue
             elif kind == "LPAR":
                 depth += 1
             elif kind == "RPAR":
-                depth = max(0, depth - 1)
-            elif kind == "INT":
+                if depth:
+                    depth -= 1
+            elif kind == "INT" and len(token.value) > max_digits:
                 _check_int(token)
-            elif kind == "NAME":
-                token = self._classify_word(token)
-            previous = token
+            previous = kind
             yield token
 
-    def _classify_word(self, token: Token) -> Token:
-        keyword = self.keywords.get(token.value)
-        if keyword is not None:
-            return Token.new_borrow_pos(keyword, token.value, token)
-        if len(token.value) > limits.MAX_NAME_LENGTH:
-            raise TokenProblem(
-                "E006",
-                f"name is {len(token.value)} characters long; "
-                f"the limit is {limits.MAX_NAME_LENGTH}",
-                token,
-                help="choose a shorter name",
-            )
-        return token
+
+def _name_too_long(token: Token) -> None:
+    raise TokenProblem(
+        "E006",
+        f"name is {len(token.value)} characters long; the limit is {limits.MAX_NAME_LENGTH}",
+        token,
+        help="choose a shorter name",
+    )
 
 
 def _check_int(token: Token) -> None:
@@ -147,15 +161,34 @@ def keyword_terminals(parser: Lark) -> dict[str, str]:
 
 @functools.cache
 def mission_parser() -> Lark:
-    """The compiled LALR parser (built on first use, then shared)."""
+    """The compiled LALR parser (built on first use, then shared).
+
+    Its ``parse`` returns the statements (AST nodes, a description line still
+    as :class:`~uavdsl.grammar.build.Description`), not a tree; the file name
+    in their spans is ``parser.options.transformer.path``. Use
+    :func:`uavdsl.grammar.parser.parse`, which sets it.
+    """
+    return build_parser()
+
+
+def build_parser(lexer: str | type[Lexer] = MissionLexer) -> Lark:
+    """A new parser for the mission grammar (slow: use the cached :func:`mission_parser`).
+
+    ``lexer="contextual"`` builds the same parser on Lark's own contextual
+    lexer, the reference :class:`~uavdsl.grammar.lexer.MissionLexer` is tested
+    against.
+    """
     text = resources.files("uavdsl.grammar").joinpath("mission.lark").read_text("utf-8")
     postlex = _LinePostLexer()
     parser = Lark(
         text,
         parser="lalr",
-        lexer="contextual",
+        lexer=lexer,
         postlex=postlex,
-        propagate_positions=True,
+        # Tree-less mode: the AST is built during the parse (see build.py). Lark
+        # would only propagate positions onto Tree results, so it is not asked to.
+        transformer=AstBuilder(),
+        propagate_positions=False,
         maybe_placeholders=True,
     )
     postlex.keywords = keyword_terminals(parser)

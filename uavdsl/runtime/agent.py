@@ -203,6 +203,7 @@ class Agent:
             time_limit=time_limit,
             seed=seed,
             reuse=reuse,
+            bound=_furthest(briefing),
         )
         self._path: dict[int, Point] = dict(enumerate(briefing.mission_plan[briefing.uav]))
         self._explanations: list[ExplanationRecord] = []
@@ -327,6 +328,13 @@ class Agent:
             calls=tuple(self.reasoner.calls),
             ground_seconds=self.reasoner.ground_seconds,
         )
+
+
+def _furthest(briefing: AgentBriefing) -> int | None:
+    """The furthest step the mission plan needs (``None``: the whole horizon)."""
+    if briefing.predicted_length is None:
+        return None
+    return max(briefing.predicted_length, *(len(p) - 1 for p in briefing.mission_plan.values()))
 
 
 def _texts(explanation: Explanation | None) -> tuple[str, ...] | None:

@@ -143,6 +143,18 @@ def _num(n: int) -> clingo.Symbol:
 
 
 _TRUE, _FALSE = clingo.Function("true"), clingo.Function("false")
+
+_GROUND_MARGIN = 6
+"""Steps ground beyond the furthest step the agent needs (its current plan's end, now + 1)."""
+
+
+def _steps(first: int, last: int) -> list[tuple[str, Sequence[clingo.Symbol]]]:
+    parts: list[tuple[str, Sequence[clingo.Symbol]]] = []
+    for t in range(first, last + 1):
+        parts += [("step", [_num(t)]), ("check", [_num(t)])]
+    return parts
+
+
 _PLANNING = clingo.Function("planning")
 
 
@@ -155,6 +167,10 @@ class _Result:
     @property
     def has_model(self) -> bool:
         return self.status in ("sat", "optimum", "timeout-model")
+
+
+def _delivers_all(result: _Result, mission: Mission) -> bool:
+    return sum(1 for s in result.symbols if s.match("received", 2)) == len(mission.targets)
 
 
 class Reasoner:
@@ -173,6 +189,7 @@ class Reasoner:
         time_limit: float = 1.0,
         seed: int = 0,
         reuse: bool = True,
+        bound: int | None = None,
     ) -> None:
         self.mission = mission
         self.uav = uav
@@ -180,6 +197,11 @@ class Reasoner:
         self.seed = seed
         self.reuse = reuse
         self.horizon = mission.horizon
+        self.bound = (
+            self.horizon if bound is None else max(1, min(bound + _GROUND_MARGIN, self.horizon))
+        )
+        """The last step ground so far: ``bound`` (the furthest step the agent expects to
+        need, e.g. the mission plan's length) plus a margin; :meth:`ensure` extends it."""
         self.calls: list[CallStats] = []
         self._base = self._instance(mission, uav, mission_plan)
         self._modules = (*strategy_modules("aware", planner=False), AGENT_MODULE)
@@ -192,6 +214,14 @@ class Reasoner:
         self._symbols: dict[Hypothesis, tuple[clingo.Symbol, int]] = {}
         self._counter_step = -1
         self._counter_model = False
+        self._literals: dict[int, tuple[ObservedLiteral, ...]] = {}
+        self._tried: dict[int, Point] = {}
+        self._witness: tuple[int, frozenset[clingo.Symbol]] | None = None
+        """The last model found by :meth:`plan_holds`: (version, its shown atoms)."""
+        self._version = 0
+        """Bumped whenever the program or its externals change other than by new history."""
+        self.witnessed = 0
+        """Reality checks answered by the last model, without a solver call."""
         self._explained_at = self.horizon
         self._ctl: clingo.Control | None = None
         self.ground_seconds = 0.0
@@ -222,18 +252,34 @@ class Reasoner:
         return "\n".join(lines) + "\n"
 
     def _fresh(self) -> clingo.Control:
-        """A control with the domain ground to the horizon and the whole history so far."""
+        """A control with the domain ground to the bound and the whole history so far."""
         ctl = clingo.Control([*_OPTIONS, f"--seed={self.seed}"])
         ctl.add("base", [], self._base)
         for module in self._modules:
             ctl.load(str(module))
         parts: list[tuple[str, Sequence[clingo.Symbol]]] = [("base", []), ("check", [_num(0)])]
-        for t in range(1, self.horizon + 1):
-            parts += [("step", [_num(t)]), ("check", [_num(t)])]
+        parts += _steps(1, self.bound)
         ctl.ground(parts)
         for name, facts, rules, step in self._parts:
             self._add_part(ctl, name, facts, rules, step)
         return ctl
+
+    def ensure(self, step: int, margin: int = 0) -> None:
+        """Ground the domain at least to ``step`` (plus ``margin`` steps), never past the horizon.
+
+        Grounding only as far as the plans need keeps the program small (most
+        missions end long before their horizon); the steps are added multi-shot,
+        so nothing ground before is ground again.
+        """
+        if step <= self.bound or self.bound >= self.horizon:
+            return
+        new = min(self.horizon, step + margin)
+        if self._ctl is not None:
+            t0 = time.perf_counter()
+            self._ctl.ground(_steps(self.bound + 1, new))
+            self.ground_seconds += time.perf_counter() - t0
+        self.bound = new
+        self._version += 1
 
     @staticmethod
     def _add_part(ctl: clingo.Control, name: str, facts: str, rules: str, step: int) -> None:
@@ -254,17 +300,20 @@ class Reasoner:
         m = self.mission
         literals = observation.fluents(m.radio_nodes, m.uavs, m.targets, m.base)
         s = observation.step
+        self.ensure(s + 1, _GROUND_MARGIN)
         facts = [
             _fact("obs", fluent_symbol(f), _TRUE if v else _FALSE, _num(s)) for f, v in literals
         ]
         self._extend(f"obs_{s}", "\n".join(facts) + "\n", "observed", s)
         self._observed.add(s)
+        self._literals[s] = literals
         return literals
 
     def record(self, step: int, move_to: Point | None) -> None:
         """Add ``hpd(move(U, L), step)`` for the move attempted during ``step`` (none: a stay)."""
         facts = ""
         if move_to is not None:
+            self._tried[step] = move_to
             act = clingo.Function("move", [name_term(self.uav), point_term(move_to)])
             facts = _fact("hpd", act, _num(step)) + "\n"
         self._extend(f"hpd_{step}", facts, "did", step)
@@ -272,6 +321,7 @@ class Reasoner:
     def ignore(self, step: int) -> None:
         """Set the observations of ``step`` aside for good (they could not be explained)."""
         self._ignored.add(step)
+        self._version += 1
 
     @property
     def accepted(self) -> tuple[Hypothesis, ...]:
@@ -290,6 +340,7 @@ class Reasoner:
     def accept(self, explanation: Explanation, now: int) -> None:
         """Make ``explanation`` (found by :meth:`explain` at ``now``) part of the history."""
         self._counter_step = -1
+        self._version += 1
         self._explained_at = now
         self._accepted = tuple(self._symbols[h] for h in explanation.hypotheses)
 
@@ -314,8 +365,9 @@ class Reasoner:
             # A UAV explained as unpredictable is expected to stay where it was at
             # the explanation (compute_plan's assumption), so that a plan relying
             # on it is checked against what is observed next.
-            for s in range(self._explained_at, self.horizon):
+            for s in range(self._explained_at, self.bound):
                 want[clingo.Function("frozen", [_num(s)])] = True
+        want[clingo.Function("last", [_num(self.bound)])] = True
         if goal:
             want[clingo.Function("goal_check", [_num(now)])] = True
         if planning:
@@ -401,6 +453,8 @@ class Reasoner:
         one call, which also settles ``goal_achieved`` when it finds a picture
         missing at ``now``.
         """
+        if goal_step is not None:
+            self.ensure(goal_step, _GROUND_MARGIN)
         assumptions = [
             (
                 clingo.Function(
@@ -409,10 +463,13 @@ class Reasoner:
                 True,
             )
             for s, p in sorted(path.items())
-            if now < s <= self.horizon
+            if now < s <= self.bound
         ]
-        if goal_step is not None and now <= goal_step <= self.horizon:
+        if goal_step is not None and now <= goal_step <= self.bound:
             assumptions.append((clingo.Function("unfinished", [_num(goal_step)]), False))
+        if self._witnesses(now, assumptions):
+            self.witnessed += 1
+            return True
         r = self._solve(
             "unexpected", now, self._externals(now), optimize=False, assumptions=assumptions
         )
@@ -421,7 +478,40 @@ class Reasoner:
         if r.has_model:
             self._counter_model = clingo.Function("unfinished", [_num(now)]) in r.symbols
             self._counter_step = now
+            self._witness = (self._version, frozenset(r.symbols))
         return r.has_model
+
+    def _witnesses(self, now: int, assumptions: Sequence[tuple[clingo.Symbol, bool]]) -> bool:
+        """Whether the last model of :meth:`plan_holds` is still a model of the history.
+
+        It is when nothing but history was added since (same program, same
+        externals), the agent flew the plan that model assumed (so its own
+        executed move is the model's), the plan and goal asked now are part of
+        what it assumed, and it predicted every literal observed at ``now``: every
+        constraint of the new history parts then holds in it. Most steps of a
+        mission go as planned, so this saves the solver call of most reality checks.
+        """
+        if self._witness is None or now not in self._literals:
+            return False
+        version, shown = self._witness
+        if version != self._version:
+            return False
+        if any((sym in shown) != value for sym, value in assumptions):
+            return False
+        here = next(f[2] for f, v in self._literals[now] if v and f[0] == "at" and f[1] == self.uav)
+        before = self._literals.get(now - 1)
+        tried = self._tried.get(now - 1)
+        if tried is not None and tried != here:
+            return False  # a refused move: the model has the move, the history does not
+        if tried is None and before is not None and (("at", self.uav, here), True) not in before:
+            return False
+        step = _num(now)
+        for fluent, value in self._literals[now]:
+            if (clingo.Function("h", [fluent_symbol(fluent), step]) in shown) != value:
+                return False
+        self._counter_model = clingo.Function("unfinished", [step]) in shown
+        self._counter_step = now
+        return True
 
     def expected(
         self, now: int, literals: Sequence[ObservedLiteral]
@@ -474,6 +564,11 @@ class Reasoner:
         the goal by the horizon, the plan delivers as many pictures as it can.
         """
         r = self._solve("compute_plan", now, self._externals(now, planning=True), optimize=True)
+        while self.bound < self.horizon and not (r.has_model and _delivers_all(r, self.mission)):
+            # No plan reaches the goal within the steps ground so far: ground to the
+            # horizon (the plan's own promise may lie beyond the bound) and plan again.
+            self.ensure(self.horizon)
+            r = self._solve("compute_plan", now, self._externals(now, planning=True), optimize=True)
         if not r.has_model:
             return None
         at: dict[int, Point] = {}
@@ -485,7 +580,7 @@ class Reasoner:
                     at[symbol_int(step)] = symbol_point(fluent.arguments[1])
             elif sym.match("received", 2):
                 received[symbol_name(sym.arguments[0])] = symbol_int(sym.arguments[1])
-        path = tuple(at[s] for s in range(now, self.horizon + 1))
+        path = tuple(at[s] for s in range(now, self.bound + 1))
         # Trailing stays carry no information: the UAV stays where its path ends.
         end = len(path)
         while end > 1 and path[end - 1] == path[end - 2]:

@@ -175,14 +175,17 @@ def solve_program(
     *,
     time_limit: float | None = None,
     progress: Callable[[Progress], None] | None = None,
+    options: Sequence[str] = (),
 ) -> tuple[_Best, SolveStats]:
     """Run the incremental search on a compiled program (also used by the benchmark).
 
     Returns the best model's shown symbols (empty when none) and the statistics.
+    ``options`` are extra clingo options after :data:`SOLVER_OPTIONS` (the
+    benchmark uses them to compare solver configurations).
     """
     start = time.perf_counter()
     deadline = None if time_limit is None else start + max(time_limit, 0.0)
-    ctl = clingo.Control(list(SOLVER_OPTIONS))
+    ctl = clingo.Control([*SOLVER_OPTIONS, *options])
     ctl.add("base", [], program.facts)
     for module in program.modules:
         ctl.load(str(module))
@@ -193,12 +196,23 @@ def solve_program(
     timed_out = False
     optimal = False
     horizon = 0
-    for t in range(program.horizon + 1):
+    # Horizons below the compiler's proven length bound have no plan: they are
+    # ground in one call and reported refuted without a solve (nothing to search).
+    bound = min(program.length_bound or 0, program.horizon + 1)
+    g0 = time.perf_counter()
+    parts = [("base", []), ("check", [clingo.Number(0)])]
+    for t in range(1, bound):
+        parts += [("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])]
+    ctl.ground(parts)
+    ground_time += time.perf_counter() - g0
+    horizon = max(bound - 1, 0)
+    for t in range(bound):
+        if progress is not None:
+            progress(Progress(t, "unsat", time.perf_counter() - start))
+    for t in range(bound, program.horizon + 1):
         horizon = t
         g0 = time.perf_counter()
-        if t == 0:
-            ctl.ground([("base", []), ("check", [clingo.Number(0)])])
-        else:
+        if t > 0:
             ctl.ground([("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])])
             ctl.release_external(clingo.Function("query", [clingo.Number(t - 1)]))
         ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
@@ -226,7 +240,7 @@ def solve_program(
     else:
         # Staleness first: every horizon up to the mission's was solved to optimality.
         optimal = bool(best.symbols) and staleness_first
-    lp = ctl.statistics["problem"]["lp"]
+    lp = ctl.statistics["problem"]["lp"] if calls else {"atoms": 0, "rules": 0}
     stats = SolveStats(
         horizon=horizon,
         ground_time=ground_time,

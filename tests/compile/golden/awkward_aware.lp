@@ -89,4 +89,7 @@ node_covers("R2",(9,9)).
 % planning: objective priorities (higher first), length bound, twins
 objective(staleness,2).
 objective(length,1).
+first_objective(staleness).
+% tie-break between equally good plans: fewest UAV steps out of contact
+tie_break(contact).
 length_bound(2).

@@ -42,4 +42,5 @@ neighbour((2,0),(1,0)).
 % planning: objective priorities (higher first), length bound, twins
 objective(staleness,2).
 objective(length,1).
+first_objective(staleness).
 length_bound(2).

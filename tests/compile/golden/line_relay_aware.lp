@@ -70,6 +70,9 @@ node_covers(r1,(2,0)).
 % planning: objective priorities (higher first), length bound, twins
 objective(length,2).
 objective(staleness,1).
+first_objective(length).
+% tie-break between equally good plans: fewest UAV steps out of contact
+tie_break(contact).
 length_bound(4).
 twin(u1,u2).
 % rank of each location in coordinate order, to order the paths of twins

@@ -39,6 +39,7 @@ neighbour((4,0),(3,0)).
 % planning: objective priorities (higher first), length bound, twins
 objective(length,2).
 objective(staleness,1).
+first_objective(length).
 length_bound(8).
 twin(u1,u2).
 % rank of each location in coordinate order, to order the paths of twins

@@ -2,7 +2,8 @@
 % the objectives and the pruning. Agents that reuse the domain modules
 % (motion, network, pictures) for diagnosis leave this module out.
 %
-% Instance facts used: uav/1, target/1, objective/2, length_bound/1, twin/2, rank/2.
+% Instance facts used: uav/1, base/1, target/1, objective/2, first_objective/1,
+% length_bound/1, twin/2, rank/2, tie_break/1.
 % Run with clingo's incremental mode: base, then step(t) and check(t) for
 % t = 1, 2, ...; query(t) is true only for the current horizon t.
 
@@ -11,6 +12,8 @@
 #include <incmode>.
 
 #program base.
+
+#defined tie_break/1.
 
 #show.
 #show taken/2.
@@ -40,17 +43,46 @@ together(U,V,t) :- together(U,V,t-1), h(at(U,L),t), h(at(V,L),t).
 
 #show h(at(U,L),t) : h(at(U,L),t), uav(U).
 
+% Redundant: a UAV stands at exactly one location at each step (motion.lp
+% implies it, but only through a chain of rules the solver cannot see at once).
+% As one cardinality constraint per UAV and step it lets the solver conclude
+% "not there" for every other location as soon as it knows "here", which cuts
+% the search several-fold; it removes no plan.
+:- uav(U), not 1 { h(at(U,L),t) } 1.
+
 #external query(t).
 
 % The goal: at the horizon the base has pictures of all targets.
 :- query(t), target(T), not delivered(T,t).
 
 % Lower bound: no plan is shorter than length_bound (computed by the compiler
-% from shortest paths), so those horizons fail at once instead of by search.
+% from shortest paths, uavdsl/compile/bounds.py), so those horizons fail at
+% once instead of by search ...
 :- query(t), length_bound(B), t < B.
+% ... and at every step before it some picture is still missing (a redundant
+% constraint, true in every plan, that spares the solver proving it).
+:- length_bound(B), t < B, not unfinished(t).
+
+% Length first: horizon t is only tried once t-1 has been refuted (by the
+% driver, or by clingo's incremental mode, which stops at the first horizon
+% with a model), so no plan has all pictures home at t-1. Saying so makes the
+% length objective constant at t: the solver only optimizes staleness and
+% need not prove the length again.
+:- query(t), first_objective(length), t > 0, not unfinished(t-1).
 
 % The objectives, lexicographic by priority (the higher priority first):
 % total staleness = number of (target, step) pending, length = number of
 % unfinished steps.
 #minimize{ 1@P,T,t : pending(T,t), objective(staleness,P) }.
 #minimize{ 1@P,t : unfinished(t), objective(length,P) }.
+
+% Tie-break (priority 0, below both objectives, so it never changes them):
+% among plans equally good on length and staleness, prefer the one whose UAVs
+% spend the fewest steps out of contact with the base before the mission ends.
+% It makes the returned plan depend on the mission rather than on the order in
+% which the solver happens to meet equally good plans (so it survives changes
+% to the search), and it keeps UAVs within the network's reach where that
+% costs nothing. Only the aware strategy has a contact model
+% (tie_break(contact) comes from the compiler).
+#minimize{ 1@0,U,t : uav(U), base(B), unfinished(t), not h(in_contact(U,B),t),
+                     tie_break(contact) }.

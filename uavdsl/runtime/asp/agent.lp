@@ -7,7 +7,7 @@
 %   me(U)                 this agent's UAV;
 %   other(V)              every other UAV;
 %   mission_move(V,M,S)   the mission plan moves V to M during step S;
-%   horizon(H)            the last step.
+%   horizon(H)            the mission's last step.
 % Per step, in program parts grounded as the history grows:
 %   observed(s)   obs(F,true|false,s) facts: what the UAV observed at step s;
 %   did(s)        hpd(move(U,M),s): the move the UAV attempted during s.
@@ -36,11 +36,6 @@ h(down(N),0) :- o(break(N),-1).
 % observes (to say which observations were unexpected).
 #show.
 #show o/2.
-#show h(at(V,L),S) : h(at(V,L),S), uav(V).
-#show h(in_contact(U,N),S) : h(in_contact(U,N),S), me(U).
-#show h(has(N,T),S) : h(has(N,T),S), me(N).
-#show h(has(B,T),S) : h(has(B,T),S), base(B).
-#show h(down(U),S) : h(down(U),S), me(U).
 #show received/2.
 #show unfinished/1.
 
@@ -94,12 +89,29 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 % the future ones are its plan (compute_plan chooses them).
 { o(move(U,M),t-1) : move_ok(U,M,t-1) } 1 :- me(U).
 
+% A pair found blocked before (did(S), see below) stays blocked: the same rule
+% as in did(s), for the steps ground after the history part of S was added.
+:- o(block(L,M),S), me(U), o(move(U,M),t-1), h(at(U,L),t-1), S < t-1.
+:- o(block(L,M),S), me(U), o(move(U,L),t-1), h(at(U,M),t-1), S < t-1.
+
 % frozen(S) is on from the step of the accepted explanation on (never while
 % explaining): a UAV that moved unpredictably is assumed to stay where it is.
 #external frozen(t-1).
 :- frozen(t-1), wild_move(V,t-1).
 
 #program check(t).
+
+% The fluents shown, per step (in check(t), so that steps ground later show theirs).
+#show h(at(V,L),t) : h(at(V,L),t), uav(V).
+#show h(in_contact(U,N),t) : h(in_contact(U,N),t), me(U).
+#show h(has(N,T),t) : h(has(N,T),t), me(N).
+#show h(has(B,T),t) : h(has(B,T),t), base(B).
+#show h(down(U),t) : h(down(U),t), me(U).
+
+% last(S): S is the last step ground so far (exactly one is true).
+#external last(t).
+undelivered(T,t) :- last(t), target(T), not delivered(T,t).
+#minimize{ 1@4,T,t : undelivered(T,t), planning }.
 
 #external goal_check(t).
 % goal_achieved: is there a model in which some picture is not at the base at S?
@@ -118,13 +130,13 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 % compute_plan's objectives, lexicographic (higher priority first):
 % 5: a UAV that moved unpredictably is assumed to stay where it was last seen
 %    (its moves are exactly those the observations force);
-% 4: as many pictures as possible at the base by the horizon;
+% 4: as many pictures as possible at the base by the last step ground so far
+%    (last(S); the Python side grounds steps only as far as needed, up to the
+%    horizon, and extends the grounding when no plan reaches the goal within it);
 % 3/2: the mission's objectives, length and staleness (objective/2 gives the
 %    order; the planner's pending/unfinished count them step by step);
 % 1: among equally good plans, the one with the fewest moves of its own.
-undelivered(T) :- horizon(t), target(T), not delivered(T,t).
 #minimize{ 1@5,V,t : wild_move(V,t-1), planning }.
-#minimize{ 1@4,T : undelivered(T), horizon(t), planning }.
 #minimize{ 1@P+1,t : unfinished(t), objective(length,P), planning }.
 #minimize{ 1@P+1,T,t : pending(T,t), objective(staleness,P), planning }.
 #minimize{ 1@1,M,t : me(U), o(move(U,M),t-1), planning }.
@@ -159,6 +171,7 @@ o(block(L,M),s) :- accepted(block(L,M),s).
 #minimize{ 1@9,block(L,M),s : o(block(L,M),s), explaining(s) }.
 
 % A blocked pair stays blocked (no unblock is ever hypothesized: a pair the
-% agent avoids cannot be observed to have reopened), in both directions.
+% agent avoids cannot be observed to have reopened), in both directions. These
+% cover the steps ground before s; step(t) repeats them for steps ground later.
 :- o(block(L,M),s), me(U), o(move(U,M),S), h(at(U,L),S), S > s.
 :- o(block(L,M),s), me(U), o(move(U,L),S), h(at(U,M),S), S > s.

@@ -1,0 +1,97 @@
+"""What every CLI command does the same way: load a mission or a plan, or say why it cannot run.
+
+Commands call :func:`load_mission` / :func:`load_plan`, which raise
+:class:`CannotRun` with a message already worded for the user (the front end's
+diagnostics rendered by :func:`render_diagnostics`, or the file problem), and
+turn it into exit code 2 with :func:`exit_cannot_run`::
+
+    try:
+        mission = load_mission(path)
+    except CannotRun as exc:
+        exit_cannot_run(exc)
+
+This module only formats; it computes nothing (the front end checks, the
+plan module parses).
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import NoReturn
+
+import typer
+import yaml
+
+from uavdsl.diagnostics import Diagnostic, MissionError
+from uavdsl.model import Mission
+from uavdsl.plan import Plan, PlanFormatError
+
+__all__ = [
+    "EXIT_CANNOT_RUN",
+    "CannotRun",
+    "load_mission",
+    "load_plan",
+    "render_diagnostics",
+    "exit_cannot_run",
+]
+
+EXIT_CANNOT_RUN = 2
+"""Exit code of every command that cannot run (bad mission file, unreadable input or output)."""
+
+
+class CannotRun(Exception):
+    """A reason a command cannot run, already worded for the user (one or more lines)."""
+
+
+def render_diagnostics(
+    diagnostics: Sequence[Diagnostic], sources: Mapping[str, str] | None = None
+) -> str:
+    """The front end's diagnostics as text (``file:line:col: CODE message`` plus context)."""
+    from uavdsl.checks import render
+
+    return render.text(diagnostics, sources).rstrip("\n")
+
+
+def load_mission(path: Path) -> Mission:
+    """The checked mission through the front end; its diagnostics become a :class:`CannotRun`."""
+    from uavdsl.checks.api import load_checked
+
+    try:
+        return load_checked(path)
+    except MissionError as exc:
+        raise CannotRun(
+            render_diagnostics(exc.diagnostics, getattr(exc, "sources", None))
+        ) from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise CannotRun(f"{path}: cannot read the mission: {exc}") from None
+
+
+def load_plan(path: Path) -> Plan:
+    """A plan document, JSON or YAML told apart by content; problems become a :class:`CannotRun`."""
+    try:
+        content = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise CannotRun(f"{path}: cannot read the plan: {exc}") from None
+    try:
+        if content.lstrip().startswith(("{", "[")):
+            data = json.loads(content)
+        else:
+            data = yaml.safe_load(content)
+    except json.JSONDecodeError as exc:
+        raise CannotRun(f"{path}:{exc.lineno}:{exc.colno}: not valid JSON: {exc.msg}") from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark else str(path)
+        raise CannotRun(f"{where}: not valid YAML: {getattr(exc, 'problem', exc)}") from None
+    try:
+        return Plan.from_dict(data)
+    except PlanFormatError as exc:
+        raise CannotRun(f"{path}: not a plan document: {exc}") from None
+
+
+def exit_cannot_run(exc: CannotRun | str) -> NoReturn:
+    """Print the reason on stderr and exit with :data:`EXIT_CANNOT_RUN`."""
+    typer.echo(str(exc), err=True)
+    raise typer.Exit(EXIT_CANNOT_RUN)

@@ -1,0 +1,183 @@
+"""Parser callbacks that build the AST while Lark parses (no parse tree is ever built).
+
+The LALR parser is constructed with an instance of :class:`AstBuilder` as its
+``transformer`` (see :func:`uavdsl.grammar.syntax.mission_parser`): Lark then
+calls a terminal's method when it shifts that token and a rule's method when it
+reduces that rule, with the rule's children (already built). That is Lark's
+"tree-less" LALR mode, about twice as fast as building a tree and transforming
+it afterwards, which is what a mission with 10^4 statements spends its time on.
+
+Two consequences shape this module:
+
+- Lark propagates positions only onto ``Tree`` results and refuses
+  ``v_args(meta=True)`` for such a transformer, so every span is computed here
+  from the children: a token knows its position, an AST node has its span. The
+  rules whose first or last symbol is a keyword or punctuation keep their tokens
+  (``!rule`` in ``mission.lark``) so that the span can start or end there, as
+  the parse tree's positions did.
+- The builder is shared by every parse (the parser is built once), so the file
+  name that goes into the spans is set per parse in :attr:`AstBuilder.path`;
+  :func:`uavdsl.grammar.parser.parse` does that under a lock.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from lark import Token
+
+from uavdsl.diagnostics import Span
+from uavdsl.grammar import ast
+
+__all__ = ["AstBuilder", "Description", "unquote"]
+
+
+@dataclass(frozen=True)
+class Description:
+    """A description line before it is attached to the mission statement above it."""
+
+    text: str
+    span: Span
+
+
+@dataclass(frozen=True)
+class _Text:
+    """A string literal's text (unquoted) and the literal's span."""
+
+    value: str
+    span: Span
+
+
+_ESCAPE = re.compile(r"\\([\\\"])")
+
+
+def unquote(literal: str) -> str:
+    r"""The text of a string literal: ``\"`` and ``\\`` are the only escapes."""
+    return _ESCAPE.sub(r"\1", literal[1:-1])
+
+
+class AstBuilder:
+    """Lark callbacks: tokens -> names, numbers and strings; rules -> AST nodes.
+
+    Method names are Lark's: a terminal's name (called on shift) or a rule's
+    name (called on reduce with the list of its children). Keyword choices
+    (``range_kind`` ...) return their token, so that the statement's span can
+    start at it.
+    """
+
+    def __init__(self) -> None:
+        self.path = "<text>"
+
+    def _span(self, first: Token, last: Span) -> Span:
+        """From the start of a token to the end of a child's span."""
+        return Span(self.path, first.line, first.column, last.end_line, last.end_column)
+
+    # Terminals (shifted tokens).
+
+    def NAME(self, token: Token) -> ast.Name:
+        return ast.Name(
+            token.value,
+            Span(self.path, token.line, token.column, token.end_line, token.end_column),
+        )
+
+    def INT(self, token: Token) -> ast.Number:
+        # The post-lexer has already refused literals too long to convert cheaply.
+        return ast.Number(
+            int(token.value),
+            Span(self.path, token.line, token.column, token.end_line, token.end_column),
+        )
+
+    def STRING(self, token: Token) -> _Text:
+        return _Text(
+            unquote(token.value),
+            Span(self.path, token.line, token.column, token.end_line, token.end_column),
+        )
+
+    # Keyword choices (`!rule`s keep their token).
+
+    def range_kind(self, children: list[Token]) -> Token:
+        return children[0]
+
+    object_kind = node_action_kind = edge_action_kind = range_kind
+
+    # Statements.
+
+    def start(self, children: list) -> list:
+        return children
+
+    def mission_decl(self, children: list) -> ast.MissionDecl:
+        keyword, name, description = children
+        if description is None:
+            return ast.MissionDecl(name, None, self._span(keyword, name.span))
+        return ast.MissionDecl(name, description.value, self._span(keyword, description.span))
+
+    def description(self, children: list) -> Description:
+        text = children[0]
+        return Description(text.value, text.span)
+
+    def range_decl(self, children: list) -> ast.RangeDecl:
+        kind, value = children
+        return ast.RangeDecl(kind.value, value, self._span(kind, value.span))
+
+    def horizon_decl(self, children: list) -> ast.HorizonDecl:
+        keyword, value = children
+        return ast.HorizonDecl(value, self._span(keyword, value.span))
+
+    def object_decl(self, children: list) -> ast.ObjectDecl:
+        kind, name, _, place = children
+        return ast.ObjectDecl(kind.value, name, place, self._span(kind, place.span))
+
+    def lattice_decl(self, children: list) -> ast.LatticeDecl:
+        keyword, _, start, _, end, _, step = children
+        return ast.LatticeDecl(start, end, step, self._span(keyword, step.span))
+
+    def uav_decl(self, children: list) -> ast.UavDecl:
+        keyword, name, _, place = children
+        return ast.UavDecl(name, place, self._span(keyword, place.span))
+
+    def link_decl(self, children: list) -> ast.LinkDecl:
+        keyword, a, _, b = children
+        return ast.LinkDecl(a, b, self._span(keyword, b.span))
+
+    def nofly_decl(self, children: list) -> ast.NoflyDecl:
+        keyword, a, _, b = children
+        return ast.NoflyDecl(a, b, self._span(keyword, b.span))
+
+    def include_decl(self, children: list) -> ast.IncludeDecl:
+        keyword, path = children
+        return ast.IncludeDecl(path.value, self._span(keyword, path.span))
+
+    def optimize_decl(self, children: list) -> ast.OptimizeDecl:
+        keyword, names = children
+        return ast.OptimizeDecl(names, self._span(keyword, names[-1].span))
+
+    def event_decl(self, children: list) -> ast.EventDecl:
+        keyword, _, step, _, (kind, subjects, places) = children
+        last = places[-1] if places else subjects[-1]
+        return ast.EventDecl(step, kind, subjects, places, self._span(keyword, last.span))
+
+    # Event actions, as (kind, subjects, places) for event_decl.
+
+    def node_action(self, children: list) -> tuple:
+        kind, names = children
+        return (kind.value, names, ())
+
+    def divert_action(self, children: list) -> tuple:
+        uav, place = children
+        return ("divert", (uav,), (place,))
+
+    def edge_action(self, children: list) -> tuple:
+        kind, a, b = children
+        return (kind.value, (), (a, b))
+
+    # Shared pieces.
+
+    def name_list(self, children: list) -> tuple[ast.Name, ...]:
+        return tuple(children)
+
+    def coord(self, children: list) -> ast.Coord:
+        left, x, _, y, right = children
+        return ast.Coord(
+            x, y, Span(self.path, left.line, left.column, right.end_line, right.end_column)
+        )
