@@ -130,15 +130,20 @@ def test_an_unreadable_directory_exits_2(files: Path, monkeypatch) -> None:
     assert "uavdsl: error: .: Permission denied" in result.stderr
 
 
-def test_an_unreadable_file_exits_2(files: Path, monkeypatch) -> None:
+def refuse_to_open(monkeypatch, name: str) -> None:
+    """Make ``open`` fail with "permission denied" for files whose path ends with ``name``."""
     real_open = open
 
     def refuse(path, *args, **kwargs):
-        if str(path).endswith("clean.mission"):
+        if str(path).endswith(name):
             raise PermissionError(13, "Permission denied", str(path))
         return real_open(path, *args, **kwargs)
 
     monkeypatch.setattr("builtins.open", refuse)
+
+
+def test_an_unreadable_file_exits_2(files: Path, monkeypatch) -> None:
+    refuse_to_open(monkeypatch, "clean.mission")
     result = invoke("validate", "clean.mission")
     assert result.exit_code == 2
     assert result.stderr.startswith("uavdsl: error: clean.mission: ")
@@ -175,14 +180,7 @@ def test_a_root_including_a_directory_exits_1_with_e024_at_the_include(files: Pa
 def test_a_root_including_an_unreadable_file_exits_1(files: Path, monkeypatch) -> None:
     (files / "main.mission").write_text(CLEAN + 'include "locked.mission"\n', encoding="utf-8")
     (files / "locked.mission").write_text("horizon 9\n", encoding="utf-8")
-    real_open = open
-
-    def refuse(path, *args, **kwargs):
-        if str(path).endswith("locked.mission"):
-            raise PermissionError(13, "Permission denied", str(path))
-        return real_open(path, *args, **kwargs)
-
-    monkeypatch.setattr("builtins.open", refuse)
+    refuse_to_open(monkeypatch, "locked.mission")
     result = invoke("lint", "main.mission")
     assert result.exit_code == 1
     assert result.stdout.startswith(

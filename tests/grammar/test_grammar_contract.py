@@ -102,3 +102,32 @@ def test_each_syntax_rule_bad_example_triggers_it_and_the_good_one_parses() -> N
         if rule.code[:3] in ("E01",) or rule.code in ("E005", "E006"):
             assert _first_code(rule.bad) == rule.code, rule.code
             assert _first_code(rule.good) is None, rule.code
+
+
+def _canonical_tables(grammar: str) -> list:
+    """The LALR tables with states renumbered in breadth-first order (Lark's numbers vary)."""
+    table = Lark(grammar, parser="lalr").parser.parser.parser.parse_table
+    start = table.start_states["start"]
+    order, queue, rows = {start: 0}, [start], []
+    while queue:
+        state = queue.pop(0)
+        row = []
+        for terminal, (action, target) in sorted(table.states[state].items()):
+            if action.name == "Shift":
+                if target not in order:
+                    order[target] = len(order)
+                    queue.append(target)
+                row.append((terminal, order[target]))
+            else:
+                row.append((terminal, str(target)))
+        rows.append(row)
+    return rows
+
+
+def test_keeping_tokens_does_not_change_the_parse_tables() -> None:
+    # `!rule` keeps keyword tokens for the AST builder's spans (tree-less mode);
+    # it must not change what the parser accepts or its states (error messages).
+    grammar = (GRAMMAR_DIR / "mission.lark").read_text("utf-8")
+    plain = re.sub(r"^!(\w+):", r"\1:", grammar, flags=re.M)
+    assert plain != grammar
+    assert _canonical_tables(plain) == _canonical_tables(grammar)

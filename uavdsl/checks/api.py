@@ -177,7 +177,10 @@ def analyze(paths: Iterable[str | os.PathLike[str]], *, lint: bool = False) -> R
     Without ``lint`` only errors are reported (whatever stage found them).
 
     Never raises for problems in the input: unusable paths become
-    :class:`PathProblem` entries, problems in files become diagnostics.
+    :class:`PathProblem` entries, problems in files become diagnostics. A root
+    is unusable when the loader could not read it at all
+    (``LoadedMission.unreadable_root``); a root that was read but includes a
+    directory or an unreadable file has an ordinary E024 diagnostic.
     """
     candidates, problems = _discover(paths)
     loads = [load(p) for p in candidates]

@@ -4,7 +4,8 @@ Exit codes (the convention of linters such as sqlfluff and ruff):
 0 nothing found (for ``lint``: no error, and no warning with ``--strict``),
 1 problems found, 2 the tool could not do its job (a path that does not exist,
 cannot be read, is no file or directory, a directory without ``.mission`` files,
-a bad option, or an internal error).
+a bad option, or an internal error). An ``include`` of a directory or of an
+unreadable file is a problem in the mission (E024 at the include line, exit 1).
 """
 
 from __future__ import annotations

@@ -20,12 +20,17 @@ behaviour, on which the friendly error messages depend:
 - a character no terminal matches raises
   :class:`~lark.exceptions.UnexpectedCharacters` at the same position.
 
-The equivalence rests on one property of the grammar, checked when the lexer is
-built: apart from keywords inside NAME, no two terminals can match at the same
-position (they differ in their first character, or in the second one for ``--``
-versus a negative number), so trying only the state's terminals or all of them
-gives the same token. ``tests/grammar/test_lexer.py`` compares both lexers on
-generated and mutated missions.
+The equivalence rests on one property of the grammar: apart from keywords
+inside NAME, no two terminals can match at the same position (they differ in
+their first character, or in the second one for ``--`` versus a negative
+number), so trying only the state's terminals or all of them gives the same
+token. ``tests/grammar/test_lexer.py`` checks that property on every short text
+and compares both lexers' outcomes on edge cases and mutated missions; a
+grammar change that breaks the property fails there.
+
+Lark's lexer state (``lexer_state.line_ctr``, ``last_token``) is written back
+only when lexing stops (the end of the text, or a lexer error), not per token:
+nothing reads it in between, and after a parser error nothing resumes lexing.
 """
 
 from __future__ import annotations
@@ -68,6 +73,8 @@ class MissionLexer(Lexer):
     __future_interface__ = 2
 
     def __init__(self, conf: Any) -> None:
+        if conf.callbacks or conf.g_regex_flags or conf.use_bytes:
+            raise ValueError("MissionLexer supports no lexer callbacks, regex flags or bytes")
         self.always_accept = frozenset(conf.postlex.always_accept if conf.postlex else ())
         self.ignore = frozenset(conf.ignore)
         self.terminals_by_name = conf.terminals_by_name
