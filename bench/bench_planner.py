@@ -3,7 +3,7 @@
 Run from the repository root::
 
     python bench/bench_planner.py [--cap SECONDS] [--quick] [--only LABEL] [--profile]
-                                  [--instances]
+                                  [--instances] [--ablation] [--no-baseline] [--clingo OPT]
 
 Prints a table and writes ``bench/results/planner.json``. Times are wall-clock
 seconds on this machine (single solver thread). Each encoding gets ``--cap``
@@ -12,7 +12,10 @@ The bench asserts that both encodings find the same optimal metrics on every
 instance both solve to optimality, and that every plan found re-checks in the
 plain-Python world model. ``--instances`` only prints the generated instances
 (parameters, relay coverage, lower bound) and a picture of each layout;
-``--profile`` prints, per instance, where the time goes horizon by horizon.
+``--profile`` prints, per instance, where the time goes horizon by horizon;
+``--ablation`` switches each optimization off in turn (same run) and writes
+``bench/results/planner-ablation.json``; ``--clingo`` passes extra solver
+options to our encoding (to compare configurations; nothing is written).
 """
 
 from __future__ import annotations
@@ -320,10 +323,9 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.ablation:
         rows = ablation(instances, args.cap)
-        if not args.only:
-            out = RESULTS.with_name("planner-ablation.json")
-            out.write_text(json.dumps({"cap_seconds": args.cap, "rows": rows}, indent=2) + "\n")
-            print(f"\nwrote {out.relative_to(ROOT)}")
+        out = RESULTS.with_name("planner-ablation.json")
+        out.write_text(json.dumps({"cap_seconds": args.cap, "rows": rows}, indent=2) + "\n")
+        print(f"\nwrote {out.relative_to(ROOT)}")
         return 0
 
     if args.instances:

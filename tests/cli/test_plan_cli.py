@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import json
+import shutil
+import subprocess
 from pathlib import Path
 
+import pytest
 import yaml
 from typer.testing import CliRunner
 
@@ -138,3 +141,43 @@ def test_compile_writes_a_runnable_directory(tmp_path: Path) -> None:
 def test_compile_rejects_strategy_all(tmp_path: Path) -> None:
     result = runner.invoke(app, ["compile", str(_mission(tmp_path)), "--strategy", "all"])
     assert result.exit_code == 2
+
+
+def _clingo_optimum(output: str) -> tuple[int, ...]:
+    """The final ``Optimization : a b c`` line of clingo's summary, after ``OPTIMUM FOUND``."""
+    assert "OPTIMUM FOUND" in output, output[-2000:]
+    summary = [line for line in output.splitlines() if line.startswith("Optimization :")]
+    assert summary, output[-2000:]
+    return tuple(int(v) for v in summary[-1].split(":", 1)[1].split())
+
+
+def test_plain_clingo_on_compiled_output_finds_the_planners_optimum(tmp_path: Path) -> None:
+    """``uavdsl compile -o`` + the real ``clingo`` executable (docs/asp.md) = ``plan_mission``."""
+    clingo = shutil.which("clingo")
+    if clingo is None:
+        pytest.skip(
+            "the clingo executable is not on PATH (the pip package has no incremental "
+            "mode); install it, e.g. `apt-get install gringo` on Debian, to run this test"
+        )
+    from uavdsl.checks.api import load_checked
+    from uavdsl.solve import plan_mission
+
+    source = Path(__file__).resolve().parents[2] / "missions" / "relay_failure.mission"
+    for mission_file in (_mission(tmp_path), source):
+        out = tmp_path / f"out-{mission_file.stem}"
+        result = runner.invoke(app, ["compile", str(mission_file), "-o", str(out)])
+        assert result.exit_code == 0, result.output
+        command = (out / "README.txt").read_text(encoding="utf-8")
+        files = [str(out / "instance.lp")] + sorted(
+            str(p) for p in out.glob("*.lp") if p.name != "instance.lp"
+        )
+        assert all(Path(f).name in command for f in files)
+        run = subprocess.run(
+            [clingo, *files], capture_output=True, text=True, timeout=120, check=False
+        )
+        assert run.returncode in (10, 30), run.stderr  # clingo: 10 SAT, 30 SAT + optimum
+        planned = plan_mission(load_checked(mission_file), "aware")
+        assert planned.optimal
+        assert _clingo_optimum(run.stdout) == planned.stats.cost
+        metrics = planned.plan.metrics
+        assert planned.stats.cost[:2] == (metrics.length, metrics.staleness)

@@ -113,11 +113,11 @@ def test_objective_order_matters_on_the_bridge_mission() -> None:
 
 
 @st.composite
-def _random_missions(draw: st.DrawFn) -> Mission:
-    """Tiny random missions on a 3x3 grid: the shapes nobody thought of."""
+def random_tiny_missions(draw: st.DrawFn, max_targets: int = 2, horizon: int = 5) -> Mission:
+    """Tiny random missions on a 3x3 grid: the shapes nobody thought of (also test_bounds)."""
     cells = [(x, y) for x in range(3) for y in range(3) if (x, y) != (0, 0)]
     chosen = draw(st.lists(st.sampled_from(cells), min_size=2, max_size=5, unique=True))
-    n_targets = draw(st.integers(1, min(2, len(chosen) - 1)))
+    n_targets = draw(st.integers(1, min(max_targets, len(chosen) - 1)))
     targets = {f"t{i}": p for i, p in enumerate(chosen[:n_targets])}
     rest = chosen[n_targets:]
     relays = {"r1": rest[0]} if draw(st.booleans()) else {}
@@ -131,13 +131,13 @@ def _random_missions(draw: st.DrawFn) -> Mission:
         locations=chosen,
         radio_range=draw(st.integers(1, 2)),
         move_range=draw(st.integers(1, 2)),
-        horizon=5,
+        horizon=horizon,
         objectives=draw(st.sampled_from(ORDERS)),
     )
 
 
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(_random_missions(), st.sampled_from(STRATEGIES))
+@given(random_tiny_missions(), st.sampled_from(STRATEGIES))
 def test_planner_matches_exhaustive_on_random_tiny_missions(
     mission: Mission, strategy: str
 ) -> None:

@@ -3,7 +3,9 @@
 :func:`plan_mission` compiles the mission (:mod:`uavdsl.compile`), grounds
 ``base`` and ``check(0)``, then for ``t = 1, 2, ...`` grounds ``step(t)`` and
 ``check(t)``, switches the goal ``query(t)`` on (the previous one is
-released) and solves. Nothing already ground is ground again.
+released) and solves. Nothing already ground is ground again. Horizons below
+the compiler's proven length bound are ground in one call and reported
+refuted without a solve (no plan can exist there).
 
 Objective orders (spec section 3, Goal and optimality):
 
@@ -80,6 +82,8 @@ class SolveStats:
     solve_calls: int
     optimal: bool
     timed_out: bool
+    cost: tuple[int, ...] = ()
+    """The best plan's optimization vector, highest priority first (as clingo prints it)."""
 
     def to_dict(self) -> dict[str, object]:
         return {
@@ -96,6 +100,7 @@ class SolveStats:
             "solve_calls": self.solve_calls,
             "optimal": self.optimal,
             "timed_out": self.timed_out,
+            "cost": list(self.cost),
         }
 
 
@@ -253,6 +258,7 @@ def solve_program(
         solve_calls=calls,
         optimal=optimal and not timed_out,
         timed_out=timed_out,
+        cost=tuple(best.cost),
     )
     return best, stats
 
