@@ -19,6 +19,8 @@ __all__ = [
     "MAX_UAVS",
     "MAX_STATEMENTS",
     "MAX_INT_DIGITS",
+    "MAX_RADIO_PAIRS",
+    "MAX_POSITION_CELLS",
 ]
 
 MAX_FILE_BYTES = 8 * 1024 * 1024
@@ -37,3 +39,17 @@ MAX_STATEMENTS = 500_000
 
 MAX_INT_DIGITS = 12
 """Integer literals longer than this are refused by the parser before conversion."""
+
+MAX_RADIO_PAIRS = 300_000
+"""Pairs of locations within radio range that a compiled program may hold (``in_range/2``).
+
+Checked by :func:`uavdsl.compile.size.check_program_size` before any fact is
+written: beyond it, compiling and grounding alone take minutes and gigabytes.
+"""
+
+MAX_POSITION_CELLS = 3_000_000
+"""(UAV, location, step) triples a program may have to ground up to the horizon.
+
+Only locations a UAV can have reached by that step count (breadth-first
+distance from its start), so large maps with short horizons stay plannable.
+"""

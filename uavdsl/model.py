@@ -12,14 +12,14 @@ declared at the same coordinates stand at the same location.
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Literal
 
 from uavdsl.diagnostics import Span
 
-__all__ = ["Point", "Event", "Mission", "neighbour_map", "squared_distance"]
+__all__ = ["Point", "Event", "Mission", "neighbour_map", "pairs_within", "squared_distance"]
 
 Point = tuple[int, int]
 
@@ -49,6 +49,26 @@ class Event:
     span: Span | None = field(default=None, compare=False)
 
 
+def pairs_within(points: Sequence[Point], radius: int) -> Iterator[tuple[int, int]]:
+    """Index pairs ``(i, j)``, ``i < j``, of points within ``radius`` (squared compare).
+
+    Points are bucketed into cells one radius wide, so only neighbouring cells
+    are compared: linear in the number of points for evenly spread locations.
+    """
+    r2 = radius * radius
+    cell = max(radius, 1)
+    grid: dict[Point, list[int]] = defaultdict(list)
+    for i, p in enumerate(points):
+        grid[(p[0] // cell, p[1] // cell)].append(i)
+    for i, p in enumerate(points):
+        cx, cy = p[0] // cell, p[1] // cell
+        for gx in (cx - 1, cx, cx + 1):
+            for gy in (cy - 1, cy, cy + 1):
+                for j in grid.get((gx, gy), ()):
+                    if j > i and squared_distance(p, points[j]) <= r2:
+                        yield (i, j)
+
+
 def neighbour_map(
     locations: tuple[Point, ...],
     move_range: int,
@@ -58,22 +78,13 @@ def neighbour_map(
     """Neighbours of every location (spec section 3, Motion).
 
     Distinct locations within the move range, plus ``link`` pairs, minus
-    ``nofly`` pairs. A grid of cells one move range wide keeps this linear in
-    the number of locations for the lattices users write.
+    ``nofly`` pairs.
     """
-    r2 = move_range * move_range
-    cell = max(move_range, 1)
-    grid: dict[Point, list[Point]] = defaultdict(list)
-    for p in locations:
-        grid[(p[0] // cell, p[1] // cell)].append(p)
     result: dict[Point, set[Point]] = {p: set() for p in locations}
-    for p in locations:
-        cx, cy = p[0] // cell, p[1] // cell
-        for gx in (cx - 1, cx, cx + 1):
-            for gy in (cy - 1, cy, cy + 1):
-                for q in grid.get((gx, gy), ()):
-                    if q != p and squared_distance(p, q) <= r2:
-                        result[p].add(q)
+    for i, j in pairs_within(locations, move_range):
+        a, b = locations[i], locations[j]
+        result[a].add(b)
+        result[b].add(a)
     for a, b in links:
         result[a].add(b)
         result[b].add(a)

@@ -176,8 +176,11 @@ def test_plain_clingo_on_compiled_output_finds_the_planners_optimum(tmp_path: Pa
             [clingo, *files], capture_output=True, text=True, timeout=120, check=False
         )
         assert run.returncode in (10, 30), run.stderr  # clingo: 10 SAT, 30 SAT + optimum
-        planned = plan_mission(load_checked(mission_file), "aware")
+        mission = load_checked(mission_file)
+        planned = plan_mission(mission, "aware")
         assert planned.optimal
         assert _clingo_optimum(run.stdout) == planned.stats.cost
         metrics = planned.plan.metrics
-        assert planned.stats.cost[:2] == (metrics.length, metrics.staleness)
+        # clingo prints the objectives by priority: the mission's objectives line.
+        by_priority = tuple(getattr(metrics, objective) for objective in mission.objectives)
+        assert planned.stats.cost[:2] == by_priority

@@ -56,3 +56,11 @@ def test_readme_main_job_is_a_bundled_mission() -> None:
     first = next(b.strip() for b in blocks() if b.strip().startswith("python3 -m pip install"))
     mission = first.split()[-1]
     assert (ROOT / mission).is_file()
+
+
+def test_every_limit_is_documented_in_the_language_reference() -> None:
+    from uavdsl import limits
+
+    reference = (ROOT / "docs" / "language.md").read_text(encoding="utf-8")
+    for name in limits.__all__:
+        assert f"| `{name}` |" in reference, f"{name} is missing from docs/language.md"

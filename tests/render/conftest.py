@@ -41,6 +41,17 @@ def paper_mission() -> Mission:
     )
 
 
+def paper_mission_text() -> str:
+    """:func:`paper_mission` as a mission file (the tests must not depend on the bundled one)."""
+    lines = ["mission relay_failure", "radio range 7", "move range 3", "horizon 40"]
+    lines.append("base hb at (0, 0)")
+    lines += [f"relay {r} at ({x}, {y})" for r, (x, y) in PAPER_RELAYS.items()]
+    lines += [f"target {t} at ({x}, {y})" for t, (x, y) in PAPER_TARGETS.items()]
+    lines += ["waypoints from (0, 0) to (21, 21) step 3", "uav u1 at hb", "uav u2 at hb"]
+    lines += ["link (0, 0) -- (6, 6)", "nofly (3, 3) -- (3, 6)"]
+    return "\n".join(lines) + "\n"
+
+
 def small_mission() -> Mission:
     """Three locations in a row, one relay, one target, one UAV: the golden picture's mission."""
     return tiny_mission(

@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from tests.render.conftest import paper_trace_lines
+from tests.render.conftest import paper_mission_text, paper_trace_lines
 from tests.render.tracebuilder import trace_text
 from uavdsl.cli.app import app
 from uavdsl.render import png
@@ -27,7 +27,6 @@ uav u1 at hb
 at step 2: fail r1
 """
 
-PAPER = Path(__file__).resolve().parents[2] / "missions" / "relay_failure.mission"
 
 
 @pytest.fixture
@@ -118,9 +117,8 @@ def test_trace_replay_and_trace_snapshot(tmp_path):
     trace = tmp_path / "run.jsonl"
     trace.write_text(trace_text(paper_trace_lines()))
     mission = tmp_path / "relay_failure.mission"
-    # The test trace's mission has a link and a nofly pair; the same mission as a file:
-    text = PAPER.read_text()
-    mission.write_text(text + "link (0, 0) -- (6, 6)\nnofly (3, 3) -- (3, 6)\n")
+    # The test trace's mission (with its link and nofly pair) as a file:
+    mission.write_text(paper_mission_text())
     assert render(mission, "--trace", trace, "-o", tmp_path / "r.html").exit_code == 0
     out = tmp_path / "s.svg"
     assert render(mission, "--trace", trace, "--step", 7, "-o", out).exit_code == 0
@@ -155,7 +153,7 @@ def test_a_step_beyond_the_trace_is_out_of_range(tmp_path):
     trace = tmp_path / "run.jsonl"
     trace.write_text(trace_text(paper_trace_lines()))
     mission = tmp_path / "relay_failure.mission"
-    mission.write_text(PAPER.read_text() + "link (0, 0) -- (6, 6)\nnofly (3, 3) -- (3, 6)\n")
+    mission.write_text(paper_mission_text())
     result = render(mission, "--trace", trace, "--step", 11, "-o", tmp_path / "s.svg")
     assert result.exit_code == 2 and "E905 step 11 is not in the trace" in result.stderr
 

@@ -13,5 +13,13 @@ from uavdsl.compile.compiler import (
     module_path,
     strategy_modules,
 )
+from uavdsl.compile.size import ProgramTooLarge
 
-__all__ = ["STRATEGIES", "Program", "compile_mission", "module_path", "strategy_modules"]
+__all__ = [
+    "STRATEGIES",
+    "Program",
+    "ProgramTooLarge",
+    "compile_mission",
+    "module_path",
+    "strategy_modules",
+]

@@ -14,15 +14,16 @@ encoding that consumes these facts is explained in ``docs/asp.md``.
 from __future__ import annotations
 
 import re
-from collections import defaultdict, deque
+from collections import defaultdict
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
 from uavdsl.compile.bounds import length_lower_bound
+from uavdsl.compile.size import check_program_size
 from uavdsl.compile.terms import name_term, point_term
-from uavdsl.model import Mission, Point, squared_distance
+from uavdsl.model import Mission, Point, pairs_within, squared_distance
 
 __all__ = [
     "STRATEGIES",
@@ -30,8 +31,6 @@ __all__ = [
     "compile_mission",
     "module_path",
     "strategy_modules",
-    "shortest_distances",
-    "pairs_within",
     "twins",
 ]
 
@@ -90,42 +89,13 @@ class Program:
         return f"clingo {files}"
 
 
-def pairs_within(points: Sequence[Point], radius: int) -> Iterator[tuple[int, int]]:
-    """Index pairs ``(i, j)``, ``i < j``, of points within ``radius`` (squared compare).
-
-    Points are bucketed into cells one radius wide, so only neighbouring cells
-    are compared: linear in the number of points for evenly spread locations.
-    """
-    r2 = radius * radius
-    cell = max(radius, 1)
-    grid: dict[Point, list[int]] = defaultdict(list)
-    for i, p in enumerate(points):
-        grid[(p[0] // cell, p[1] // cell)].append(i)
-    for i, p in enumerate(points):
-        cx, cy = p[0] // cell, p[1] // cell
-        for gx in (cx - 1, cx, cx + 1):
-            for gy in (cy - 1, cy, cy + 1):
-                for j in grid.get((gx, gy), ()):
-                    if j > i and squared_distance(p, points[j]) <= r2:
-                        yield (i, j)
-
-
-def shortest_distances(mission: Mission, source: Point) -> dict[Point, int]:
-    """Breadth-first number of moves from ``source`` to every reachable location."""
-    dist = {source: 0}
-    queue = deque([source])
-    neighbours = mission.neighbours
-    while queue:
-        here = queue.popleft()
-        for nxt in neighbours.get(here, ()):
-            if nxt not in dist:
-                dist[nxt] = dist[here] + 1
-                queue.append(nxt)
-    return dist
-
-
 def compile_mission(mission: Mission, strategy: str = "aware") -> Program:
-    """Compile a checked mission for one strategy (``aware``, ``optimistic``, ``unaware``)."""
+    """Compile a checked mission for one strategy (``aware``, ``optimistic``, ``unaware``).
+
+    Raises :class:`~uavdsl.compile.size.ProgramTooLarge` before building
+    anything when the program would exceed the limits of :mod:`uavdsl.limits`.
+    """
+    check_program_size(mission)
     modules = strategy_modules(strategy)
     bound = length_lower_bound(mission, strategy)
     writer = _FactWriter()
@@ -252,9 +222,10 @@ def _radio(w: _FactWriter, mission: Mission) -> None:
     for i, j in pairs_within(locations, mission.radio_range):
         in_range[i].append(j)
         in_range[j].append(i)
-    for i, p in enumerate(locations):
+    terms = [point_term(p) for p in locations]  # built once: there are many pairs
+    for i in range(len(locations)):
         for j in sorted([i, *in_range[i]]):
-            w.fact("in_range", point_term(p), point_term(locations[j]))
+            w.fact("in_range", terms[i], terms[j])
     w.blank()
 
     component, links = _components(mission)

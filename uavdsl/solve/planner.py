@@ -34,7 +34,7 @@ from typing import Literal
 
 import clingo
 
-from uavdsl.compile import Program, compile_mission
+from uavdsl.compile import Program, ProgramTooLarge, compile_mission
 from uavdsl.compile.terms import symbol_int, symbol_name, symbol_point
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Metrics, Plan, TargetMetrics
@@ -49,6 +49,9 @@ __all__ = [
     "solve_program",
     "decode_plan",
 ]
+
+_GROUND_CHUNK = 8
+"""Horizons below the length bound ground per call (the deadline is checked between calls)."""
 
 SOLVER_OPTIONS = ("--opt-mode=opt", "--parallel-mode=1", "--seed=1", "--warn=none")
 """The fixed clingo configuration: same input, same plan."""
@@ -155,6 +158,21 @@ class _Best:
     first_at: float | None = None
 
 
+_NOTHING_SOLVED = SolveStats(
+    horizon=0,
+    ground_time=0.0,
+    solve_time=0.0,
+    total_time=0.0,
+    first_plan_time=None,
+    atoms=0,
+    rules=0,
+    models=0,
+    solve_calls=0,
+    optimal=False,
+    timed_out=False,
+)
+
+
 def plan_mission(
     mission: Mission,
     strategy: str = "aware",
@@ -167,7 +185,10 @@ def plan_mission(
     ``time_limit`` (seconds, wall clock) bounds the whole call; when it runs out
     the best plan so far is returned with ``optimal=False``.
     """
-    program = compile_mission(mission, strategy)
+    try:
+        program = compile_mission(mission, strategy)
+    except ProgramTooLarge as exc:
+        raise NoPlan(exc.message, stats=_NOTHING_SOLVED, suggestion=exc.suggestion) from None
     best, stats = solve_program(program, time_limit=time_limit, progress=progress)
     if not best.symbols:
         raise _no_plan(mission, program, stats, time_limit)
@@ -198,32 +219,35 @@ def solve_program(
     best = _Best()
     ground_time = solve_time = 0.0
     calls = 0
-    timed_out = False
     optimal = False
-    horizon = 0
     # Horizons below the compiler's proven length bound have no plan: they are
-    # ground in one call and reported refuted without a solve (nothing to search).
+    # ground without a solve (nothing to search), a few horizons per ground call
+    # so that the deadline is checked in between (a ground call cannot be
+    # interrupted).
     bound = min(program.length_bound or 0, program.horizon + 1)
     g0 = time.perf_counter()
-    parts = [("base", []), ("check", [clingo.Number(0)])]
-    for t in range(1, bound):
-        parts += [("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])]
-    ctl.ground(parts)
+    ctl.ground([("base", []), ("check", [clingo.Number(0)])])
+    next_horizon = 1
+    while next_horizon < bound and not _past(deadline):
+        last = min(next_horizon + _GROUND_CHUNK, bound)
+        ctl.ground([part for t in range(next_horizon, last) for part in _step_parts(t)])
+        next_horizon = last
     ground_time += time.perf_counter() - g0
-    horizon = max(bound - 1, 0)
-    for t in range(bound):
+    timed_out = next_horizon < bound
+    horizon = next_horizon - 1
+    for t in range(min(next_horizon, bound)):
         if progress is not None:
             progress(Progress(t, "unsat", time.perf_counter() - start))
-    for t in range(bound, program.horizon + 1):
+    for t in range(bound, bound if timed_out else program.horizon + 1):
         horizon = t
         g0 = time.perf_counter()
         if t > 0:
-            ctl.ground([("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])])
+            ctl.ground(_step_parts(t))
             ctl.release_external(clingo.Function("query", [clingo.Number(t - 1)]))
         ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
         s0 = time.perf_counter()
         ground_time += s0 - g0
-        if deadline is not None and s0 >= deadline:
+        if _past(deadline):
             timed_out = True
             break
         status = _solve_horizon(ctl, t, best, start, deadline)
@@ -261,6 +285,15 @@ def solve_program(
         cost=tuple(best.cost),
     )
     return best, stats
+
+
+def _step_parts(t: int) -> list[tuple[str, list[clingo.Symbol]]]:
+    """The program parts that add horizon ``t``: the transition and the state laws."""
+    return [("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])]
+
+
+def _past(deadline: float | None) -> bool:
+    return deadline is not None and time.perf_counter() >= deadline
 
 
 def _solve_horizon(
