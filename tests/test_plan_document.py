@@ -5,8 +5,18 @@ from __future__ import annotations
 import json
 
 import pytest
+import yaml
 
-from uavdsl.plan import PLAN_FORMAT, Metrics, Plan, PlanFormatError, TargetMetrics
+from uavdsl.diagnostics import MissionError
+from uavdsl.plan import (
+    BAD_PLAN,
+    PLAN_FORMAT,
+    Metrics,
+    Plan,
+    PlanFormatError,
+    TargetMetrics,
+    read_plan,
+)
 
 
 def sample_plan() -> Plan:
@@ -76,3 +86,42 @@ def test_a_malformed_document_is_refused_with_a_reason(mutate, reason: str) -> N
 def test_a_document_that_is_not_a_mapping_is_refused() -> None:
     with pytest.raises(PlanFormatError, match="mapping"):
         Plan.from_dict([1, 2, 3])
+
+
+def test_read_plan_reads_json_and_yaml_alike(tmp_path) -> None:
+    plan = sample_plan()
+    (tmp_path / "p.json").write_text(json.dumps(plan.to_dict()))
+    (tmp_path / "p.yaml").write_text(yaml.safe_dump(plan.to_dict()))
+    assert read_plan(tmp_path / "p.json") == read_plan(tmp_path / "p.yaml") == plan
+
+
+@pytest.mark.parametrize(
+    ("content", "where", "message"),
+    [
+        ('{"format": "uavdsl-plan/1",\n  "uavs": }', (2, 11), "not valid JSON"),
+        ("format: uavdsl-plan/1\nuavs: [\n", (3, 1), "not valid YAML"),
+        (b"format: x\n\xff\n", (2, 1), "not UTF-8"),
+        ('{"format": "uavdsl-plan/1"}', (1, 1), "missing field 'uavs'"),
+    ],
+)
+def test_read_plan_locates_what_is_wrong_in_the_file(tmp_path, content, where, message) -> None:
+    path = tmp_path / "bad.plan"
+    if isinstance(content, bytes):
+        path.write_bytes(content)
+    else:
+        path.write_text(content)
+    with pytest.raises(MissionError) as caught:
+        read_plan(path)
+    (d,) = caught.value.diagnostics
+    assert d.code == BAD_PLAN
+    assert (d.span.line, d.span.column) == where
+    assert message in d.message
+
+
+def test_read_plan_refuses_a_missing_file_and_an_oversized_one(tmp_path, monkeypatch) -> None:
+    with pytest.raises(MissionError, match="cannot read"):
+        read_plan(tmp_path / "absent.json")
+    monkeypatch.setattr("uavdsl.plan.MAX_FILE_BYTES", 10)
+    (tmp_path / "big.json").write_text(json.dumps(sample_plan().to_dict()))
+    with pytest.raises(MissionError, match="too large"):
+        read_plan(tmp_path / "big.json")

@@ -8,6 +8,7 @@ annotations, SARIF) live in :mod:`uavdsl.checks.render` and never touch a rule.
 from __future__ import annotations
 
 import enum
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 __all__ = ["Severity", "Span", "Diagnostic", "MissionError", "Rule"]
@@ -63,10 +64,19 @@ class Diagnostic:
 
 
 class MissionError(Exception):
-    """Raised by a stage that cannot go on; carries the diagnostics that stopped it."""
+    """Raised by a stage that cannot go on; carries the diagnostics that stopped it.
 
-    def __init__(self, diagnostics: list[Diagnostic] | tuple[Diagnostic, ...]):
+    ``sources`` maps file names to their text, when the stage read them, so that
+    a renderer can show the offending line under each diagnostic.
+    """
+
+    def __init__(
+        self,
+        diagnostics: list[Diagnostic] | tuple[Diagnostic, ...],
+        sources: Mapping[str, str] | None = None,
+    ):
         self.diagnostics = tuple(diagnostics)
+        self.sources: dict[str, str] = dict(sources or {})
         first = self.diagnostics[0] if self.diagnostics else None
         super().__init__(f"{first.code} {first.message}" if first else "mission error")
 

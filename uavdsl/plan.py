@@ -25,15 +25,48 @@ in ``docs/plan-format.md``::
 
 from __future__ import annotations
 
+import json
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
+import yaml
+
+from uavdsl.diagnostics import Diagnostic, MissionError, Rule, Span
+from uavdsl.limits import MAX_FILE_BYTES
 from uavdsl.model import Point
 
-__all__ = ["PLAN_FORMAT", "TargetMetrics", "Metrics", "Plan", "PlanFormatError"]
+__all__ = [
+    "PLAN_FORMAT",
+    "BAD_PLAN",
+    "RULES",
+    "TargetMetrics",
+    "Metrics",
+    "Plan",
+    "PlanFormatError",
+    "read_plan",
+]
 
 PLAN_FORMAT = "uavdsl-plan/1"
+
+BAD_PLAN = "E901"
+
+RULES: tuple[Rule, ...] = (
+    Rule(
+        BAD_PLAN,
+        "bad-plan-document",
+        "A --plan file is not a readable plan document (JSON or YAML, docs/plan-format.md).",
+        bad="uavdsl simulate m.mission --plan notes.txt",
+        good="uavdsl plan m.mission -o plan.json && uavdsl simulate m.mission --plan plan.json",
+        explanation="Every command that takes `--plan` (`check`, `simulate`, `render`) reads "
+        "it the same way: at most MAX_FILE_BYTES of UTF-8 text, JSON when it starts with "
+        "`{` or `[`, YAML otherwise, in the format `uavdsl-plan/1`. The diagnostic points "
+        "at the offending line of the plan file where the parser can tell.",
+    ),
+)
+"""The plan document's diagnostic codes (collected by :mod:`uavdsl.checks.catalogue`)."""
 
 
 class PlanFormatError(ValueError):
@@ -200,3 +233,46 @@ def _opt_int(value: Any) -> int | None:
     if isinstance(value, bool) or not isinstance(value, int):
         raise ValueError(f"expected an integer or null, got {value!r}")
     return value
+
+
+def read_plan(path: str | os.PathLike[str]) -> Plan:
+    """Read a plan document file, JSON or YAML told apart by content.
+
+    Raises :class:`~uavdsl.diagnostics.MissionError` with one ``E901``
+    diagnostic located in the file (and the file's text in ``sources``) when it
+    cannot be read, is larger than ``MAX_FILE_BYTES``, is not UTF-8, does not
+    parse, or does not follow the format.
+    """
+    name = os.fspath(path)
+
+    def fail(message: str, line: int = 1, column: int = 1, text: str | None = None):
+        where = Span.point(name, line, column)
+        return MissionError([Diagnostic(BAD_PLAN, message, where)], {name: text} if text else None)
+
+    try:
+        size = Path(name).stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise fail(f"plan file too large ({size} bytes > {MAX_FILE_BYTES})")
+        data = Path(name).read_bytes()
+    except OSError as exc:
+        raise fail(f"cannot read the plan: {exc.strerror or exc}") from None
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise fail("the plan is not UTF-8 text", line, column) from None
+    try:
+        is_json = text.lstrip().startswith(("{", "["))
+        document = json.loads(text) if is_json else yaml.safe_load(text)
+    except json.JSONDecodeError as exc:
+        raise fail(f"not valid JSON: {exc.msg}", exc.lineno, exc.colno, text) from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line, column = (mark.line + 1, mark.column + 1) if mark else (1, 1)
+        problem = getattr(exc, "problem", None) or exc
+        raise fail(f"not valid YAML: {problem}", line, column, text) from None
+    try:
+        return Plan.from_dict(document)
+    except PlanFormatError as exc:
+        raise fail(f"not a plan document: {exc}", text=text) from None

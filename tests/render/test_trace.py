@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import json
-
 import pytest
 
 from tests.render.conftest import paper_mission, paper_plan, paper_trace_lines, small_mission
 from tests.render.tracebuilder import trace_text
 from uavdsl.diagnostics import MissionError
-from uavdsl.render.inputs import InputError, plan_problems, read_plan, read_trace
+from uavdsl.render.inputs import InputError, plan_problems, read_trace
 from uavdsl.render.snapshot import snapshot_from_trace
 from uavdsl.render.trace import parse_trace, trace_problems
 
@@ -123,21 +121,6 @@ def test_read_trace_keeps_the_text_for_quoting(tmp_path):
         read_trace(path)
     (d,) = exc.value.diagnostics
     assert d.code == "E903" and d.message == "not UTF-8 text" and d.span.line == 2
-
-
-def test_read_plan_reads_json_and_yaml_and_locates_syntax_errors(tmp_path):
-    doc = paper_plan().to_dict()
-    (tmp_path / "p.json").write_text(json.dumps(doc))
-    assert read_plan(tmp_path / "p.json").paths == paper_plan().paths
-    (tmp_path / "bad.json").write_text('{"format": "uavdsl-plan/1",\n  "uavs": }')
-    with pytest.raises(InputError) as exc:
-        read_plan(tmp_path / "bad.json")
-    (d,) = exc.value.diagnostics
-    assert (d.code, d.span.line) == ("E901", 2)
-    (tmp_path / "bad.yaml").write_text("format: uavdsl-plan/1\nuavs: [\n")
-    with pytest.raises(InputError) as exc:
-        read_plan(tmp_path / "bad.yaml")
-    assert exc.value.diagnostics[0].code == "E901"
 
 
 def test_a_plan_for_another_mission_does_not_match():

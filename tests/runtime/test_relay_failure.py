@@ -71,7 +71,9 @@ def story() -> Story:
     groups = tuple(tuple(s.groups) for s in evaluate(mission, paths, "aware").states)
     base = mission.base
     second = sorted(visits.values())[1]
-    back = next(s for s in range(second, len(groups)) if any(base in g and u2 in g for g in groups[s]))
+    back = next(
+        s for s in range(second, len(groups)) if any(base in g and u2 in g for g in groups[s])
+    )
     return Story(mission, report, u1, u2, visits, back, groups)
 
 

@@ -206,8 +206,7 @@ class CheckedMissionError(MissionError):
     """
 
     def __init__(self, diagnostics: Sequence[Diagnostic], sources: Mapping[str, str]):
-        super().__init__(diagnostics)
-        self.sources = dict(sources)
+        super().__init__(diagnostics, sources)
 
 
 def load_checked(path: str | os.PathLike[str]) -> Mission:

@@ -29,6 +29,7 @@ __all__ = [
 STAGE_MODULES: tuple[str, ...] = (
     "uavdsl.grammar.codes",
     "uavdsl.checks.codes",
+    "uavdsl.plan",
     "uavdsl.render.codes",
 )
 """Modules exposing ``RULES: tuple[Rule, ...]``; a later stage appends its module here."""

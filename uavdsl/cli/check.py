@@ -13,61 +13,18 @@ from pathlib import Path
 from typing import Annotated, Any
 
 import typer
-import yaml
 
 from uavdsl.cli.app import app
-from uavdsl.diagnostics import MissionError
-from uavdsl.model import Mission
-from uavdsl.plan import Metrics, Plan, PlanFormatError
+from uavdsl.cli.common import CannotRun, exit_cannot_run, load_mission, load_plan
+from uavdsl.plan import Metrics
 from uavdsl.world.check import PlanCheck, check_plan
 
-__all__ = ["check_command", "load_plan", "format_check_text"]
+__all__ = ["check_command", "format_check_text"]
 
 
 class OutputFormat(enum.StrEnum):
     TEXT = "text"
     JSON = "json"
-
-
-class _CannotRun(Exception):
-    """A reason the check cannot run, already worded for the user."""
-
-
-def load_plan(path: Path) -> Plan:
-    """Read a plan document, JSON or YAML told apart by content; raises :class:`_CannotRun`."""
-    try:
-        content = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise _CannotRun(f"{path}: cannot read the plan: {exc}") from None
-    try:
-        if content.lstrip().startswith(("{", "[")):
-            data = json.loads(content)
-        else:
-            data = yaml.safe_load(content)
-    except json.JSONDecodeError as exc:
-        raise _CannotRun(f"{path}:{exc.lineno}:{exc.colno}: not valid JSON: {exc.msg}") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark else str(path)
-        raise _CannotRun(f"{where}: not valid YAML: {getattr(exc, 'problem', exc)}") from None
-    try:
-        return Plan.from_dict(data)
-    except PlanFormatError as exc:
-        raise _CannotRun(f"{path}: not a plan document: {exc}") from None
-
-
-def _load_mission(path: Path) -> Mission:
-    """The checked mission, through the front end; its diagnostics become a :class:`_CannotRun`."""
-    from uavdsl.checks import render
-    from uavdsl.checks.api import load_checked
-
-    try:
-        return load_checked(path)
-    except MissionError as exc:
-        sources = getattr(exc, "sources", None)
-        raise _CannotRun(render.text(exc.diagnostics, sources).rstrip("\n")) from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise _CannotRun(f"{path}: cannot read the mission: {exc}") from None
 
 
 def _cell(metrics: Metrics | None, row: str, target: str | None) -> str:
@@ -129,11 +86,10 @@ def check_command(
     found; 2: the check could not run.
     """
     try:
-        mission = _load_mission(mission_file)
+        mission = load_mission(mission_file)
         plan = load_plan(plan_file)
-    except _CannotRun as exc:
-        typer.echo(str(exc), err=True)
-        raise typer.Exit(2) from None
+    except CannotRun as exc:
+        exit_cannot_run(exc)
     check = check_plan(mission, plan)
     if output_format is OutputFormat.JSON:
         typer.echo(json.dumps(_json_report(check, str(plan_file)), indent=2))

@@ -16,17 +16,15 @@ plan module parses).
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import NoReturn
 
 import typer
-import yaml
 
 from uavdsl.diagnostics import Diagnostic, MissionError
 from uavdsl.model import Mission
-from uavdsl.plan import Plan, PlanFormatError
+from uavdsl.plan import Plan, read_plan
 
 __all__ = [
     "EXIT_CANNOT_RUN",
@@ -61,34 +59,17 @@ def load_mission(path: Path) -> Mission:
     try:
         return load_checked(path)
     except MissionError as exc:
-        raise CannotRun(
-            render_diagnostics(exc.diagnostics, getattr(exc, "sources", None))
-        ) from None
+        raise CannotRun(render_diagnostics(exc.diagnostics, exc.sources)) from None
     except (OSError, UnicodeDecodeError) as exc:
         raise CannotRun(f"{path}: cannot read the mission: {exc}") from None
 
 
 def load_plan(path: Path) -> Plan:
-    """A plan document, JSON or YAML told apart by content; problems become a :class:`CannotRun`."""
+    """The plan document at ``path``; its located problem becomes a :class:`CannotRun`."""
     try:
-        content = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise CannotRun(f"{path}: cannot read the plan: {exc}") from None
-    try:
-        if content.lstrip().startswith(("{", "[")):
-            data = json.loads(content)
-        else:
-            data = yaml.safe_load(content)
-    except json.JSONDecodeError as exc:
-        raise CannotRun(f"{path}:{exc.lineno}:{exc.colno}: not valid JSON: {exc.msg}") from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark else str(path)
-        raise CannotRun(f"{where}: not valid YAML: {getattr(exc, 'problem', exc)}") from None
-    try:
-        return Plan.from_dict(data)
-    except PlanFormatError as exc:
-        raise CannotRun(f"{path}: not a plan document: {exc}") from None
+        return read_plan(path)
+    except MissionError as exc:
+        raise CannotRun(render_diagnostics(exc.diagnostics, exc.sources)) from None
 
 
 def exit_cannot_run(exc: CannotRun | str) -> NoReturn:

@@ -59,16 +59,12 @@ def _load_mission(path: Path) -> Mission:
     try:
         return load_checked(path)
     except MissionError as exc:
-        raise _Stop(list(exc.diagnostics), getattr(exc, "sources", None)) from None
+        raise _Stop(list(exc.diagnostics), exc.sources) from None
 
 
 def _plan_on_the_fly(mission: Mission, strategy: str, time_limit: float | None) -> Plan:
-    try:
-        from uavdsl.solve.planner import NoPlan, plan_mission
-    except ImportError as exc:
-        raise _stop(
-            codes.NO_PLANNER, f"the planner is not available: {exc}", mission.source
-        ) from None
+    from uavdsl.solve.planner import NoPlan, plan_mission
+
     try:
         return plan_mission(mission, strategy, time_limit=time_limit).plan
     except NoPlan as exc:
@@ -79,13 +75,9 @@ def _plan_on_the_fly(mission: Mission, strategy: str, time_limit: float | None) 
 
 def _simulate(mission: Mission, plan: Plan, seed: int, time_limit: float | None) -> Trace:
     """Run the simulator on ``plan`` and read back its trace (docs/trace-format.md)."""
-    try:
-        from uavdsl.runtime.report import trace_lines
-        from uavdsl.runtime.simulation import PlanMismatch, simulate
-    except ImportError as exc:
-        raise _stop(
-            codes.NO_PLANNER, f"the simulator is not available: {exc}", mission.source
-        ) from None
+    from uavdsl.runtime.report import trace_lines
+    from uavdsl.runtime.simulation import PlanMismatch, simulate
+
     limits = {} if time_limit is None else {"time_limit": time_limit}
     try:
         report = simulate(mission, plan, seed=seed, **limits)
@@ -235,7 +227,7 @@ def render_command(
         )
         _write(output, data)
     except MissionError as exc:
-        _echo_stop(_Stop(list(exc.diagnostics), getattr(exc, "sources", None)))
+        _echo_stop(_Stop(list(exc.diagnostics), exc.sources))
         raise typer.Exit(EXIT_CANNOT_RUN) from None
     except _Stop as stop:
         _echo_stop(stop)

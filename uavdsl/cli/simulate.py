@@ -16,7 +16,7 @@ import typer
 import yaml
 
 from uavdsl.cli.app import app
-from uavdsl.cli.check import _CannotRun, _load_mission, load_plan
+from uavdsl.cli.common import CannotRun, exit_cannot_run, load_mission, load_plan
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Metrics
 from uavdsl.runtime.report import SimulationReport, StepRecord, trace_lines
@@ -132,11 +132,6 @@ def format_report_text(report: SimulationReport) -> str:
     return "\n".join(lines)
 
 
-def _fail(message: str) -> typer.Exit:
-    typer.echo(message, err=True)
-    return typer.Exit(2)
-
-
 @app.command("simulate")
 def simulate_command(
     mission_file: Annotated[Path, typer.Argument(metavar="FILE", help="The .mission file.")],
@@ -167,7 +162,7 @@ def simulate_command(
 ) -> None:
     """Simulate a mission: agents observe, explain surprises and replan (spec section 6)."""
     try:
-        mission = _load_mission(mission_file)
+        mission = load_mission(mission_file)
         if plan_file is not None:
             plan = load_plan(plan_file)
         else:
@@ -176,17 +171,17 @@ def simulate_command(
             try:
                 plan = plan_mission(mission, strategy.value).plan
             except NoPlan as exc:
-                raise _CannotRun(f"{mission_file}: no initial plan: {exc.message}") from None
+                raise CannotRun(f"{mission_file}: no initial plan: {exc.message}") from None
         report = simulate(mission, plan, replan=not no_replan, seed=seed, time_limit=time_limit)
-    except _CannotRun as exc:
-        raise _fail(str(exc)) from None
+    except CannotRun as exc:
+        exit_cannot_run(exc)
     except PlanMismatch as exc:
-        raise _fail(f"{plan_file}: {exc}") from None
+        exit_cannot_run(f"{plan_file}: {exc}")
     if trace is not None:
         try:
             trace.write_text("".join(line + "\n" for line in trace_lines(report)), encoding="utf-8")
         except OSError as exc:
-            raise _fail(f"{trace}: cannot write the trace: {exc}") from None
+            exit_cannot_run(f"{trace}: cannot write the trace: {exc}")
     if output is OutputFormat.TEXT:
         typer.echo(format_report_text(report))
     elif output is OutputFormat.JSON:

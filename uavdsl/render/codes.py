@@ -10,6 +10,7 @@ traceback. ``bad`` and ``good`` are command lines here, not missions.
 from __future__ import annotations
 
 from uavdsl.diagnostics import Rule
+from uavdsl.plan import BAD_PLAN  # the plan document's own code, re-exported
 
 __all__ = [
     "BAD_PLAN",
@@ -23,7 +24,6 @@ __all__ = [
     "RULES",
 ]
 
-BAD_PLAN = "E901"
 PLAN_MISMATCH = "E902"
 BAD_TRACE = "E903"
 TRACE_MISMATCH = "E904"
@@ -33,13 +33,6 @@ BAD_OUTPUT = "E907"
 NO_PLANNER = "E908"
 
 RULES: tuple[Rule, ...] = (
-    Rule(
-        BAD_PLAN,
-        "bad-plan-document",
-        "The --plan file is not a readable plan document (JSON or YAML, docs/plan-format.md).",
-        bad="uavdsl render m.mission --plan notes.txt -o map.svg",
-        good="uavdsl plan m.mission -o plan.json && uavdsl render m.mission --plan plan.json",
-    ),
     Rule(
         PLAN_MISMATCH,
         "plan-does-not-match-mission",
@@ -89,10 +82,10 @@ RULES: tuple[Rule, ...] = (
     ),
     Rule(
         NO_PLANNER,
-        "stage-not-available",
-        "--strategy or --simulate needs the planner or the simulator, which this "
-        "installation does not provide or which failed to run.",
-        bad="uavdsl render m.mission --simulate -o replay.html  # without the simulator",
-        good="uavdsl render m.mission --trace run.jsonl -o replay.html",
+        "no-plan-to-draw",
+        "--strategy or --simulate needs a plan, and the planner found none (or the mission "
+        "is too large to plan).",
+        bad="uavdsl render m.mission --strategy aware -o plan.svg  # horizon too short",
+        good="uavdsl render m.mission --plan plan.json -o plan.svg",
     ),
 )

@@ -9,18 +9,14 @@ file's text so that the CLI can show the offending line.
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Mapping
 from pathlib import Path
 
-import yaml
-
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
-from uavdsl.limits import MAX_FILE_BYTES
 from uavdsl.model import Mission
-from uavdsl.plan import Plan, PlanFormatError
-from uavdsl.render.codes import BAD_PLAN, BAD_TRACE, PLAN_MISMATCH
+from uavdsl.plan import Plan, read_plan
+from uavdsl.render.codes import BAD_TRACE, PLAN_MISMATCH
 from uavdsl.render.trace import MAX_TRACE_BYTES, Trace, parse_trace
 
 __all__ = ["InputError", "read_plan", "read_trace", "plan_problems"]
@@ -30,8 +26,7 @@ class InputError(MissionError):
     """A plan or trace that cannot be drawn; ``sources`` maps file names to their text."""
 
     def __init__(self, diagnostics: list[Diagnostic], sources: Mapping[str, str] | None = None):
-        super().__init__(diagnostics)
-        self.sources = dict(sources or {})
+        super().__init__(diagnostics, sources)
 
 
 def _read_text(path: str | os.PathLike[str], code: str, limit: int) -> str:
@@ -55,33 +50,6 @@ def _read_text(path: str | os.PathLike[str], code: str, limit: int) -> str:
         raise InputError(
             [Diagnostic(code, "not UTF-8 text", Span.point(name, line, column))]
         ) from None
-
-
-def read_plan(path: str | os.PathLike[str]) -> Plan:
-    """A plan document (JSON or YAML, told apart by content), or ``E901`` at the bad spot."""
-    name = os.fspath(path)
-    text = _read_text(name, BAD_PLAN, MAX_FILE_BYTES)
-
-    def fail(message: str, line: int = 1, column: int = 1) -> InputError:
-        return InputError(
-            [Diagnostic(BAD_PLAN, message, Span.point(name, line, column))], {name: text}
-        )
-
-    try:
-        is_json = text.lstrip().startswith(("{", "["))
-        data = json.loads(text) if is_json else yaml.safe_load(text)
-    except json.JSONDecodeError as exc:
-        raise fail(f"not valid JSON: {exc.msg}", exc.lineno, exc.colno) from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line, column = (mark.line + 1, mark.column + 1) if mark else (1, 1)
-        raise fail(
-            f"not valid YAML: {getattr(exc, 'problem', None) or exc}", line, column
-        ) from None
-    try:
-        return Plan.from_dict(data)
-    except PlanFormatError as exc:
-        raise fail(f"not a plan document: {exc}") from None
 
 
 def plan_problems(plan: Plan, mission: Mission, file: str) -> list[Diagnostic]:
