@@ -1,4 +1,4 @@
-"""The README never lies: its missions validate and its commands are the CI's."""
+"""The docs never lie: their missions validate, their limits exist, their commands are the CI's."""
 
 from __future__ import annotations
 
@@ -64,3 +64,14 @@ def test_every_limit_is_documented_in_the_language_reference() -> None:
     reference = (ROOT / "docs" / "language.md").read_text(encoding="utf-8")
     for name in limits.__all__:
         assert f"| `{name}` |" in reference, f"{name} is missing from docs/language.md"
+
+
+def test_the_language_tour_is_a_valid_mission(tmp_path: Path) -> None:
+    reference = (ROOT / "docs" / "language.md").read_text(encoding="utf-8")
+    missions = [b for b in FENCE.findall(reference) if b.startswith("mission ")]
+    assert missions, "docs/language.md opens with a tour mission"
+    for i, text in enumerate(missions):
+        path = tmp_path / f"tour{i}.mission"
+        path.write_text(text, encoding="utf-8")
+        result = CliRunner().invoke(app, ["validate", str(path)])
+        assert result.exit_code == 0, result.output
