@@ -28,9 +28,7 @@ def test_readme_mission_tour_validates(tmp_path: Path) -> None:
         assert result.exit_code == 0, result.output
 
 
-def test_readme_broken_example_prints_what_the_readme_shows(
-    tmp_path: Path, monkeypatch
-) -> None:
+def test_readme_broken_example_prints_what_the_readme_shows(tmp_path: Path, monkeypatch) -> None:
     shown = next(b for b in blocks() if b.startswith("$ uavdsl validate broken.mission"))
     expected = shown.split("\n", 1)[1]
     broken = (

@@ -28,7 +28,6 @@ at step 2: fail r1
 """
 
 
-
 @pytest.fixture
 def tiny(tmp_path: Path) -> Path:
     path = tmp_path / "tiny.mission"
