@@ -51,7 +51,7 @@ class PlanFormat(enum.StrEnum):
 
 @app.command("compile")
 def compile_command(
-    mission_file: Annotated[Path, typer.Argument(help="The .mission file.")],
+    mission_file: Annotated[Path, typer.Argument(metavar="FILE", help="The .mission file.")],
     output: Annotated[
         Path | None,
         typer.Option(
@@ -115,7 +115,7 @@ def _progress_printer(enabled: bool) -> Callable[[Progress], None] | None:
 
 @app.command("plan")
 def plan_command(
-    mission_file: Annotated[Path, typer.Argument(help="The .mission file.")],
+    mission_file: Annotated[Path, typer.Argument(metavar="FILE", help="The .mission file.")],
     strategy: Annotated[
         StrategyChoice,
         typer.Option("--strategy", help="Network model to plan under; 'all' compares them."),
