@@ -3,7 +3,8 @@
 Run from the repository root::
 
     python bench/bench_planner.py [--cap SECONDS] [--quick] [--only LABEL] [--profile]
-                                  [--instances] [--ablation] [--no-baseline] [--clingo OPT]
+                                  [--instances] [--ablation] [--no-baseline] [--no-guide]
+                                  [--clingo OPT]
 
 Prints a table and writes ``bench/results/planner.json``. Times are wall-clock
 seconds on this machine (single solver thread). Each encoding gets ``--cap``
@@ -15,7 +16,9 @@ plain-Python world model. ``--instances`` only prints the generated instances
 ``--profile`` prints, per instance, where the time goes horizon by horizon;
 ``--ablation`` switches each optimization off in turn (same run) and writes
 ``bench/results/planner-ablation.json``; ``--clingo`` passes extra solver
-options to our encoding (to compare configurations; nothing is written).
+options to our encoding (to compare configurations; nothing is written);
+``--no-guide`` runs our encoding without the greedy guide (as
+``solve_program`` without ``guide``; nothing is written).
 """
 
 from __future__ import annotations
@@ -34,6 +37,7 @@ from baseline.encoding import compile_baseline
 from uavdsl.checks.lint import base_contact_locations, earliest_arrival
 from uavdsl.compile import Program, compile_mission
 from uavdsl.model import Mission, Point, squared_distance
+from uavdsl.solve.greedy import greedy_plan
 from uavdsl.solve.planner import Progress, decode_plan, solve_program
 from uavdsl.world import check_plan
 
@@ -186,10 +190,27 @@ def picture(mission: Mission) -> str:
     return "\n".join(" ".join(mark.get((x, y), ".") for x in xs) for y in reversed(ys))
 
 
-def run(program: Program, mission: Mission, cap: float, profile: bool = False, options=()) -> dict:
-    """Solve one encoding of one instance within ``cap`` seconds; check the plan found."""
+def run(
+    program: Program,
+    mission: Mission,
+    cap: float,
+    profile: bool = False,
+    options=(),
+    guided: bool = True,
+) -> dict:
+    """Solve one encoding of one instance within ``cap`` seconds; check the plan found.
+
+    ``guided``: as ``plan_mission`` does, with the greedy plan as the guide
+    (our encoding only; the greedy construction's time counts).
+    """
     reports: list[Progress] = []
-    best, stats = solve_program(program, time_limit=cap, progress=reports.append, options=options)
+    t0 = time.perf_counter()
+    first = greedy_plan(mission, "aware") if guided else None
+    guide = None if first is None else first.paths
+    cap_left = cap - (time.perf_counter() - t0)
+    best, stats = solve_program(
+        program, time_limit=cap_left, progress=reports.append, options=options, guide=guide
+    )
     out: dict = {
         "first_plan": stats.first_plan_time,
         "optimum": stats.total_time if stats.optimal else None,
@@ -306,6 +327,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--only", action="append", help="only this instance label (repeatable)")
     parser.add_argument("--no-baseline", action="store_true", help="skip the baseline encoding")
     parser.add_argument("--profile", action="store_true", help="time per horizon")
+    parser.add_argument(
+        "--no-guide", action="store_true", help="our encoding without the greedy guide"
+    )
     parser.add_argument("--instances", action="store_true", help="describe the instances only")
     parser.add_argument(
         "--ablation", action="store_true", help="switch each optimization off in turn"
@@ -336,11 +360,18 @@ def main(argv: list[str] | None = None) -> int:
 
     rows = []
     for label, mission, spec in instances:
-        ours = run(compile_mission(mission, "aware"), mission, args.cap, args.profile, args.clingo)
+        ours = run(
+            compile_mission(mission, "aware"),
+            mission,
+            args.cap,
+            args.profile,
+            args.clingo,
+            guided=not args.no_guide,
+        )
         if args.no_baseline:
             base = None
         else:
-            base = run(compile_baseline(mission), mission, args.cap, args.profile)
+            base = run(compile_baseline(mission), mission, args.cap, args.profile, guided=False)
         if base is not None and ours["optimal"] and base["optimal"]:
             same = (ours["length"], ours["staleness"]) == (base["length"], base["staleness"])
             assert same, (label, ours, base)
@@ -356,7 +387,7 @@ def main(argv: list[str] | None = None) -> int:
         _print_row(row)
         sys.stdout.flush()
 
-    if args.only or args.no_baseline or args.clingo:
+    if args.only or args.no_baseline or args.clingo or args.no_guide:
         return 0
     RESULTS.parent.mkdir(parents=True, exist_ok=True)
     doc = {"cap_seconds": args.cap, "generated": time.strftime("%Y-%m-%d"), "rows": rows}

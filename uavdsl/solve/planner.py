@@ -20,27 +20,38 @@ Objective orders (spec section 3, Goal and optimality):
   earlier as soon as a plan with staleness 0 is found (no plan can beat 0, and
   every plan of length ``<= t`` was already compared on length).
 
+First plan on hard missions (length first): :func:`plan_mission` builds a
+greedy plan in plain Python (:mod:`uavdsl.solve.greedy`, length ``L``). When
+the search at a horizon up to ``L`` finds neither a plan nor a refutation
+within :data:`PROBE_CONFLICTS` conflicts, a second control searches horizon
+``L`` with a ``#heuristic`` that makes its first descent follow the greedy
+plan (:func:`_guided_solve`); its best model is the anytime answer, then the
+main search goes on where it stopped. Only the main search ever proves
+optimality, so the optimum is the same as without the guide (docs/asp.md).
+
 Deterministic: one solver thread, a fixed configuration, outputs sorted; the
-same mission gives the same plan. With a time limit the best plan found so far
-is returned with ``optimal=False``.
+same mission gives the same plan (the probe is a conflict count, not a time).
+With a time limit the best plan found so far is returned with ``optimal=False``.
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Literal
 
 import clingo
 
 from uavdsl.compile import Program, ProgramTooLarge, compile_mission
-from uavdsl.compile.terms import symbol_int, symbol_name, symbol_point
+from uavdsl.compile.terms import name_term, point_term, symbol_int, symbol_name, symbol_point
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Metrics, Plan, TargetMetrics
+from uavdsl.solve.greedy import greedy_plan
 
 __all__ = [
     "SOLVER_OPTIONS",
+    "PROBE_CONFLICTS",
     "Progress",
     "SolveStats",
     "PlanResult",
@@ -56,7 +67,20 @@ _GROUND_CHUNK = 8
 SOLVER_OPTIONS = ("--opt-mode=opt", "--parallel-mode=1", "--seed=1", "--warn=none")
 """The fixed clingo configuration: same input, same plan."""
 
-ProgressStatus = Literal["unsat", "model", "optimum", "timeout"]
+PROBE_CONFLICTS = 5000
+"""Conflicts a horizon's search may spend, before any plan exists, until the guide is used.
+
+A conflict count, not a time, so that the search path (and the plan) does not
+depend on the machine's speed.
+"""
+
+GUIDE_OPTIONS = ("--heuristic=Domain",)
+"""Extra options of the guided solve: ``#heuristic`` statements only act under Domain."""
+
+GUIDE_SHARE = 0.25
+"""The guided solve may use this share of the time left once it has a plan."""
+
+ProgressStatus = Literal["unsat", "model", "optimum", "timeout", "probed"]
 
 
 @dataclass(frozen=True)
@@ -156,6 +180,8 @@ class _Best:
     proven: bool = False
     models: int = 0
     first_at: float | None = None
+    guided: bool = False
+    """The best model came from the guided solve (never a proven optimum)."""
 
 
 _NOTHING_SOLVED = SolveStats(
@@ -189,7 +215,9 @@ def plan_mission(
         program = compile_mission(mission, strategy)
     except ProgramTooLarge as exc:
         raise NoPlan(exc.message, stats=_NOTHING_SOLVED, suggestion=exc.suggestion) from None
-    best, stats = solve_program(program, time_limit=time_limit, progress=progress)
+    first = greedy_plan(mission, strategy)
+    guide = None if first is None else first.paths
+    best, stats = solve_program(program, time_limit=time_limit, progress=progress, guide=guide)
     if not best.symbols:
         raise _no_plan(mission, program, stats, time_limit)
     plan = decode_plan(mission, program, best.symbols, optimal=stats.optimal)
@@ -202,12 +230,18 @@ def solve_program(
     time_limit: float | None = None,
     progress: Callable[[Progress], None] | None = None,
     options: Sequence[str] = (),
+    guide: Mapping[str, Sequence[Point]] | None = None,
 ) -> tuple[_Best, SolveStats]:
     """Run the incremental search on a compiled program (also used by the benchmark).
 
     Returns the best model's shown symbols (empty when none) and the statistics.
     ``options`` are extra clingo options after :data:`SOLVER_OPTIONS` (the
-    benchmark uses them to compare solver configurations).
+    benchmark uses them to compare solver configurations). ``guide`` is a known
+    plan (paths over steps ``0..L``, e.g. :func:`uavdsl.solve.greedy.greedy_plan`):
+    with length first, when the search at a horizon up to ``L`` finds neither a
+    plan nor a refutation within :data:`PROBE_CONFLICTS` conflicts, a guided
+    solve at horizon ``L`` (:func:`_guided_solve`) finds a first plan before the
+    search goes on. It never decides optimality (see docs/asp.md).
     """
     start = time.perf_counter()
     deadline = None if time_limit is None else start + max(time_limit, 0.0)
@@ -238,26 +272,52 @@ def solve_program(
     for t in range(min(next_horizon, bound)):
         if progress is not None:
             progress(Progress(t, "unsat", time.perf_counter() - start))
-    for t in range(bound, bound if timed_out else program.horizon + 1):
-        horizon = t
+    guide_length = _guide_length(guide, program, bound)
+    prepared = bound - 1
+    t = bound
+    while t <= (bound - 1 if timed_out else program.horizon):
         g0 = time.perf_counter()
-        if t > 0:
-            ctl.ground(_step_parts(t))
-            ctl.release_external(clingo.Function("query", [clingo.Number(t - 1)]))
-        ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
+        if t > prepared:
+            prepared = horizon = t
+            if t > 0:
+                ctl.ground(_step_parts(t))
+                ctl.release_external(clingo.Function("query", [clingo.Number(t - 1)]))
+            ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
         s0 = time.perf_counter()
         ground_time += s0 - g0
         if _past(deadline):
             timed_out = True
             break
-        status = _solve_horizon(ctl, t, best, start, deadline)
+        probe = guide is not None and guide_length is not None and t <= guide_length
+        probe = probe and not best.symbols
+        status = _solve_horizon(
+            ctl, t, best, start, deadline, conflicts=PROBE_CONFLICTS if probe else None
+        )
+        if status == "model":
+            # The probe's conflicts ran out after a plan was found: optimize on
+            # (a new solve call; what the probe learnt is kept).
+            status = _solve_horizon(ctl, t, best, start, deadline)
         calls += 1
         solve_time += time.perf_counter() - s0
+        if status == "probed":
+            # Neither a plan nor a refutation came quickly: find a first plan at
+            # the guide's length, then search horizon t again (nothing is lost:
+            # clingo keeps what it learnt).
+            assert guide is not None and guide_length is not None
+            g0 = time.perf_counter()
+            guided = _guided_solve(program, guide, guide_length, best, start, deadline, options)
+            solve_time += time.perf_counter() - g0
+            calls += 1
+            guide_length = None
+            if progress is not None and guided:
+                progress(Progress(guided, "model", time.perf_counter() - start, best.cost))
+            continue
         if progress is not None:
             progress(Progress(t, status, time.perf_counter() - start, best.cost))
         if status == "timeout":
             timed_out = True
             break
+        t += 1
         if status == "unsat":
             continue
         if not staleness_first:
@@ -296,11 +356,97 @@ def _past(deadline: float | None) -> bool:
     return deadline is not None and time.perf_counter() >= deadline
 
 
-def _solve_horizon(
-    ctl: clingo.Control, t: int, best: _Best, start: float, deadline: float | None
-) -> ProgressStatus:
-    """Optimize at horizon ``t``; the last model clingo reports is the optimum."""
+def _guide_length(
+    guide: Mapping[str, Sequence[Point]] | None, program: Program, bound: int
+) -> int | None:
+    """The guide's length when it can help: length first, within ``bound..horizon``."""
+    if guide is None or program.objectives[:1] != ("length",):
+        return None
+    length = max((len(p) for p in guide.values()), default=0) - 1
+    return length if bound <= length <= program.horizon else None
+
+
+def _guided_solve(
+    program: Program,
+    guide: Mapping[str, Sequence[Point]],
+    length: int,
+    best: _Best,
+    start: float,
+    deadline: float | None,
+    options: Sequence[str],
+) -> int | None:
+    """Search horizon ``length`` in a separate control whose first descent follows ``guide``.
+
+    The same program, ground to ``length`` at once, plus ``guide_at/3`` facts and
+    a ``#heuristic`` sign preference for them (heuristics change the order of
+    the search, never the answer sets). Runs until its first model, then on for
+    :data:`GUIDE_SHARE` of the time left (or to its optimum). Its best model
+    becomes the anytime answer; it is never reported optimal. Returns the
+    horizon when a model was found.
+    """
+    own = [o for o in options if not o.startswith("--heuristic")]  # the guide needs Domain
+    ctl = clingo.Control([*SOLVER_OPTIONS, *own, *GUIDE_OPTIONS])
+    facts = [program.facts]
+    for uav, path in sorted(guide.items()):
+        u = name_term(uav)
+        facts += [f"guide_at({u},{point_term(p)},{s})." for s, p in enumerate(path)]
+    ctl.add("base", [], "\n".join(facts) + "\n")
+    for module in program.modules:
+        ctl.load(str(module))
+    ctl.add("check", ["t"], "#heuristic h(at(U,L),t) : guide_at(U,L,t). [1,true]")
+    parts = [("base", []), ("check", [clingo.Number(0)])]
+    parts += [part for t in range(1, length + 1) for part in _step_parts(t)]
+    ctl.ground(parts)
+    ctl.assign_external(clingo.Function("query", [clingo.Number(length)]), True)
     found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
+
+    def on_model(model: clingo.Model) -> None:
+        found.append((tuple(model.symbols(shown=True)), tuple(model.cost)))
+        if best.first_at is None:
+            best.first_at = time.perf_counter() - start
+
+    with ctl.solve(on_model=on_model, async_=True) as handle:  # type: ignore[call-overload]
+        while not handle.wait(0.05):
+            if _past(deadline):
+                break
+            if found:
+                if deadline is not None:
+                    # The first plan is in: improve it for a share of the time left.
+                    handle.wait(GUIDE_SHARE * max(deadline - time.perf_counter(), 0.0))
+                break
+        handle.cancel()
+        handle.get()
+    best.models += len(found)
+    if not found:
+        return None
+    # Without a deadline only the first model counts (how many more arrive
+    # before the cancel depends on timing; the main search decides the answer).
+    symbols, cost = found[-1] if deadline is not None else found[0]
+    if not best.symbols or cost < best.cost:
+        best.symbols, best.cost, best.horizon, best.guided = symbols, cost, length, True
+    return length
+
+
+def _solve_horizon(
+    ctl: clingo.Control,
+    t: int,
+    best: _Best,
+    start: float,
+    deadline: float | None,
+    *,
+    conflicts: int | None = None,
+) -> ProgressStatus:
+    """Optimize at horizon ``t``; the last model clingo reports is the optimum.
+
+    With ``conflicts`` the search stops after that many conflicts: ``probed``
+    when no plan was found by then, ``model`` when one was but not proven
+    optimal (the same configuration otherwise, so the search path is the same
+    as without the limit up to that point).
+    """
+    found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
+    solve = ctl.configuration.solve
+    if conflicts is not None:
+        solve.solve_limit = str(conflicts)  # type: ignore[union-attr]
 
     def on_model(model: clingo.Model) -> None:
         found.append((tuple(model.symbols(shown=True)), tuple(model.cost)))
@@ -316,17 +462,27 @@ def _solve_horizon(
             if not finished:
                 handle.cancel()
         result = handle.get()
+    if conflicts is not None:
+        solve.solve_limit = "umax"  # type: ignore[union-attr]
     best.models += len(found)
     if found:
         symbols, cost = found[-1]
         # A later horizon only replaces the best when strictly better (staleness
-        # first); with length first the first satisfiable horizon ends the search.
-        if not best.symbols or cost < best.cost:
-            best.symbols, best.cost, best.horizon = symbols, cost, t
+        # first); with length first the first satisfiable horizon ends the search,
+        # and its proven optimum is the answer even when a guided solve
+        # (_guided_solve) or the probe at this horizon met a plan as good.
+        again = best.guided or best.horizon == t
+        proven = finished and result.exhausted and again and cost == best.cost
+        if not best.symbols or cost < best.cost or proven:
+            best.symbols, best.cost, best.horizon, best.guided = symbols, cost, t, False
     if not finished:
         return "timeout"
     if result.unsatisfiable:
         return "unsat"
+    if conflicts is not None and not result.exhausted:
+        # The conflict limit stopped the search (with models found, clingo
+        # still says SAT): nothing is proven.
+        return "model" if found else "probed"
     return "optimum"
 
 
