@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import get_args
 
 import pytest
 
 from tests.grammar.astdump import dump_statements
+from uavdsl.grammar.ast import EVENT_KINDS, Statement
 from uavdsl.grammar.parser import parse
 
 GOLDEN = Path(__file__).parent / "golden"
@@ -28,21 +30,9 @@ def test_there_is_a_golden_file_per_statement_kind() -> None:
         dump_statements(parse(p.read_bytes().decode("utf-8"), p.name).statements)
         for p in _missions()
     )
-    for kind in (
-        "MissionDecl",
-        "RangeDecl",
-        "HorizonDecl",
-        "ObjectDecl",
-        "LatticeDecl",
-        "UavDecl",
-        "LinkDecl",
-        "NoflyDecl",
-        "IncludeDecl",
-        "OptimizeDecl",
-        "EventDecl",
-    ):
+    for kind in (t.__name__ for t in get_args(Statement)):
         assert f"\n{kind}@" in "\n" + dumped, kind
-    for event in ("fail", "repair", "abort", "lose", "divert", "block", "unblock"):
+    for event in EVENT_KINDS:
         assert f"kind='{event}'" in dumped, event
 
 
