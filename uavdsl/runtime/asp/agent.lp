@@ -61,8 +61,7 @@ h(down(N),0) :- o(break(N),-1).
 #external accepted(unpredictable(V),t-1) : other(V).
 o(E,t-1) :- accepted(E,t-1).
 
-% The effect of a repair: N is not down at S+1 (this defeats down's inertia).
--h(down(N),t) :- o(repair(N),t-1), node(N).
+% (The effect of a repair, -h(down(N),S+1), is network.lp's.)
 % A node that is up cannot break, a node that is down cannot be repaired.
 :- o(break(N),t-1), h(down(N),t-1).
 :- o(repair(N),t-1), not h(down(N),t-1).
