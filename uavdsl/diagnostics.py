@@ -2,7 +2,7 @@
 
 Every stage that can find a problem in user input (parser, checks, lint,
 planner) reports it as a :class:`Diagnostic`. Renderers (text, JSON, GitHub
-annotations, SARIF) live in :mod:`uavdsl.checks.render` and never touch a rule.
+annotations, SARIF) live in :mod:`uavdsl.checks.formats` and never touch a rule.
 """
 
 from __future__ import annotations

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from uavdsl.checks import render
+from uavdsl.checks import formats
 from uavdsl.checks.catalogue import catalogue
 from uavdsl.diagnostics import Diagnostic, Severity, Span
 
@@ -29,7 +29,7 @@ WARNING = Diagnostic(
 
 
 def test_text_shows_the_line_with_carets_help_and_notes() -> None:
-    assert render.text([DUPLICATE], SOURCES) == (
+    assert formats.text([DUPLICATE], SOURCES) == (
         "m.mission:2:7: E101 `t1` is already declared (as a target)\n"
         "  |\n"
         "2 | relay t1 at (0, 3)\n"
@@ -43,34 +43,34 @@ def test_text_shows_the_line_with_carets_help_and_notes() -> None:
 
 
 def test_text_expands_tabs_and_keeps_carets_aligned() -> None:
-    out = render.text([UNKNOWN], SOURCES).splitlines()
+    out = formats.text([UNKNOWN], SOURCES).splitlines()
     assert out[2] == "3 |     uav u1 at bh"
     assert out[3] == "  |               ^^"
 
 
 def test_text_puts_one_caret_for_a_zero_width_span_even_past_the_line_end() -> None:
-    out = render.text([AT_END], SOURCES).splitlines()
+    out = formats.text([AT_END], SOURCES).splitlines()
     assert out[2:] == ["1 | mission m", "  |          ^"]
 
 
 def test_text_without_sources_is_just_the_header_lines_sorted() -> None:
-    assert render.text([UNKNOWN, AT_END]) == (
+    assert formats.text([UNKNOWN, AT_END]) == (
         "m.mission:1:10: E203 the mission has no target\n\nm.mission:3:12: E102 unknown name `bh`\n"
     )
 
 
 def test_text_shows_control_characters_as_replacement_characters() -> None:
     d = Diagnostic("E010", "bad", Span("x.mission", 1, 3, 1, 4))
-    out = render.text([d], {"x.mission": "a\x1b[31mb\n"}).splitlines()
+    out = formats.text([d], {"x.mission": "a\x1b[31mb\n"}).splitlines()
     assert out[2] == "1 | a\N{REPLACEMENT CHARACTER}[31mb"
 
 
 def test_text_of_nothing_is_empty() -> None:
-    assert render.text([], SOURCES) == ""
+    assert formats.text([], SOURCES) == ""
 
 
 def test_json_lists_the_documented_keys() -> None:
-    (item,) = json.loads(render.json([DUPLICATE]))
+    (item,) = json.loads(formats.json([DUPLICATE]))
     assert item == {
         "code": "E101",
         "name": "duplicate-name",
@@ -96,7 +96,7 @@ def test_json_lists_the_documented_keys() -> None:
 
 
 def test_github_writes_one_workflow_command_per_diagnostic() -> None:
-    out = render.github([UNKNOWN, WARNING]).splitlines()
+    out = formats.github([UNKNOWN, WARNING]).splitlines()
     assert out == [
         "::warning file=m.mission,line=1,col=1,endLine=1,endColumn=8,"
         "title=W101 unreachable-target::no UAV can reach target `t9`, 100%25: a, b",
@@ -107,13 +107,13 @@ def test_github_writes_one_workflow_command_per_diagnostic() -> None:
 
 def test_github_escapes_properties_and_data_by_githubs_rules() -> None:
     d = Diagnostic("E101", "a%b\r\nc", Span("dir,x:y%.mission", 1, 1, 1, 2), help="h: i")
-    (line,) = render.github([d]).splitlines()
+    (line,) = formats.github([d]).splitlines()
     assert line.startswith("::error file=dir%2Cx%3Ay%25.mission,line=1,")
     assert line.endswith("::a%25b%0D%0Ac%0Ahelp: h: i")
 
 
 def test_sarif_has_the_required_structure() -> None:
-    log = json.loads(render.sarif([DUPLICATE, WARNING, AT_END]))
+    log = json.loads(formats.sarif([DUPLICATE, WARNING, AT_END]))
     assert log["version"] == "2.1.0" and log["$schema"].endswith("sarif-2.1.0.json")
     (run,) = log["runs"]
     driver = run["tool"]["driver"]
@@ -142,7 +142,7 @@ def test_sarif_has_the_required_structure() -> None:
 
 
 def test_sarif_notes_become_related_locations() -> None:
-    (result,) = json.loads(render.sarif([DUPLICATE]))["runs"][0]["results"]
+    (result,) = json.loads(formats.sarif([DUPLICATE]))["runs"][0]["results"]
     (related,) = result["relatedLocations"]
     assert related["message"]["text"] == "`t1` first declared here"
     assert related["physicalLocation"]["region"]["startLine"] == 4
@@ -153,12 +153,12 @@ def test_sarif_uris_of_absolute_paths_are_file_uris_and_spaces_are_encoded() -> 
     e = Diagnostic("E102", "x", Span("my missions/a.mission", 1, 1, 1, 2))
     uris = [
         r["locations"][0]["physicalLocation"]["artifactLocation"]["uri"]
-        for r in json.loads(render.sarif([d, e]))["runs"][0]["results"]
+        for r in json.loads(formats.sarif([d, e]))["runs"][0]["results"]
     ]
     assert uris == ["file:///tmp/my%20missions/a.mission", "my%20missions/a.mission"]
 
 
 def test_every_renderer_is_deterministic_and_order_independent() -> None:
     diags = [DUPLICATE, UNKNOWN, AT_END, WARNING]
-    for fmt, fn in render.RENDERERS.items():
+    for fmt, fn in formats.RENDERERS.items():
         assert fn(diags, SOURCES) == fn(list(reversed(diags)), SOURCES), fmt

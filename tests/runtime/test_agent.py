@@ -13,7 +13,7 @@ from uavdsl.model import Event
 from uavdsl.plan import Metrics, Plan
 from uavdsl.runtime.agent import Agent, brief
 from uavdsl.runtime.reasoning import Reasoner
-from uavdsl.runtime.world import GroundTruth, WorldState
+from uavdsl.runtime.truth import GroundTruth, WorldState
 
 
 def _imports(module) -> set[str]:
@@ -29,7 +29,7 @@ def _imports(module) -> set[str]:
 
 def test_the_agent_modules_never_import_the_world():
     for module in (agent_module, reasoning_module):
-        assert "uavdsl.runtime.world" not in _imports(module)
+        assert "uavdsl.runtime.truth" not in _imports(module)
         assert "uavdsl.runtime.simulation" not in _imports(module)
 
 

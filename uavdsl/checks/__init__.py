@@ -8,7 +8,7 @@ The entry points most code needs:
 - :func:`analyze` -- files and directories to a :class:`Report` (the CLI's API);
 - :func:`check` -- a loaded mission to a :class:`CheckResult`;
 - :func:`lint` -- warnings about a checked mission;
-- :mod:`uavdsl.checks.render` -- text, JSON, GitHub and SARIF output.
+- :mod:`uavdsl.checks.formats` -- text, JSON, GitHub and SARIF output.
 """
 
 from __future__ import annotations

@@ -202,7 +202,7 @@ def analyze(paths: Iterable[str | os.PathLike[str]], *, lint: bool = False) -> R
 class CheckedMissionError(MissionError):
     """A :class:`MissionError` that also carries the source texts, for rendering carets.
 
-    ``uavdsl.checks.render.text(err.diagnostics, err.sources)`` shows the lines.
+    ``uavdsl.checks.formats.text(err.diagnostics, err.sources)`` shows the lines.
     """
 
     def __init__(self, diagnostics: Sequence[Diagnostic], sources: Mapping[str, str]):

@@ -47,9 +47,9 @@ def render_diagnostics(
     diagnostics: Sequence[Diagnostic], sources: Mapping[str, str] | None = None
 ) -> str:
     """The front end's diagnostics as text (``file:line:col: CODE message`` plus context)."""
-    from uavdsl.checks import render
+    from uavdsl.checks import formats
 
-    return render.text(diagnostics, sources).rstrip("\n")
+    return formats.text(diagnostics, sources).rstrip("\n")
 
 
 def load_mission(path: Path) -> Mission:

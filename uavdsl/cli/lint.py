@@ -16,7 +16,7 @@ from typing import Annotated
 import typer
 
 from uavdsl.checks.api import Report, analyze
-from uavdsl.checks.render import RENDERERS
+from uavdsl.checks.formats import RENDERERS
 from uavdsl.cli.app import app
 
 __all__ = ["OutputFormat", "validate", "lint", "exit_code", "summary"]

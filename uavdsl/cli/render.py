@@ -142,7 +142,7 @@ def _write(output: str | None, data: str | bytes) -> None:
 
 
 def _echo_stop(stop: _Stop) -> None:
-    from uavdsl.checks import render as diagnostics_render
+    from uavdsl.checks import formats as diagnostics_render
 
     typer.echo(diagnostics_render.text(stop.diagnostics, stop.sources).rstrip("\n"), err=True)
 

@@ -1,6 +1,6 @@
 """The simulated network: the one replaceable place where pictures travel over radio.
 
-The ground truth (:mod:`uavdsl.runtime.world`) takes the pictures and then asks
+The ground truth (:mod:`uavdsl.runtime.truth`) takes the pictures and then asks
 a :class:`SimulatedNetwork` to move them between radio nodes for one step. Two
 layers satisfy the interface:
 

@@ -2,7 +2,7 @@
 
 An :class:`Observation` holds values only (names, coordinates, booleans): no
 reference to the simulator's world, so an agent that receives it cannot reach
-the ground truth. The simulator builds it (:func:`uavdsl.runtime.world.observe`);
+the ground truth. The simulator builds it (:func:`uavdsl.runtime.truth.observe`);
 the agent turns it into the paper's history facts ``obs(F, true|false, S)``
 with :meth:`Observation.fluents`.
 

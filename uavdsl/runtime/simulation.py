@@ -15,7 +15,7 @@ from uavdsl.plan import Plan
 from uavdsl.runtime.agent import Agent, BlindAgent, Decision, brief
 from uavdsl.runtime.network import IdealNetwork, SimulatedNetwork
 from uavdsl.runtime.report import SimulationReport, StepRecord, UavRecord
-from uavdsl.runtime.world import GroundTruth, WorldState
+from uavdsl.runtime.truth import GroundTruth, WorldState
 
 __all__ = ["PlanMismatch", "DEFAULT_TIME_LIMIT", "simulate"]
 

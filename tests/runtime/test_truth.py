@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from tests.support.missions import tiny_mission
 from uavdsl.model import Event
-from uavdsl.runtime.world import GroundTruth
+from uavdsl.runtime.truth import GroundTruth
 
 
 def _line(events, length=4, radio_range=1, relay_at=None, uavs=None, **kw):
