@@ -1,0 +1,5 @@
+"""``python -m uavdsl``: the same command line as the ``uavdsl`` script."""
+
+from uavdsl.cli import main
+
+main()
