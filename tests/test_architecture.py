@@ -12,6 +12,8 @@ PACKAGE = Path(__file__).resolve().parents[1] / "uavdsl"
 # Each stage may import itself, the shared contracts and the stages before it.
 SHARED = {"uavdsl", "uavdsl.diagnostics", "uavdsl.limits", "uavdsl.model", "uavdsl.plan"}
 ORDER = ["grammar", "checks", "compile", "world", "solve", "runtime", "render", "cli"]
+# `python -m uavdsl` is the command line's other door, so it belongs to the CLI layer.
+ENTRY_POINT = PACKAGE / "__main__.py"
 
 
 def imported_modules(path: Path) -> set[str]:
@@ -35,7 +37,7 @@ SOURCES = sorted(p for p in PACKAGE.rglob("*.py"))
 
 @pytest.mark.parametrize("path", SOURCES, ids=lambda p: str(p.relative_to(PACKAGE.parent)))
 def test_modules_import_only_earlier_stages(path: Path) -> None:
-    own = path.relative_to(PACKAGE).parts[0]
+    own = "cli" if path == ENTRY_POINT else path.relative_to(PACKAGE).parts[0]
     own_stage = own if own in ORDER else None
     for module in imported_modules(path):
         if module in SHARED:
@@ -53,7 +55,7 @@ def test_core_never_imports_the_cli() -> None:
     offenders = [
         str(p.relative_to(PACKAGE.parent))
         for p in SOURCES
-        if p.relative_to(PACKAGE).parts[0] != "cli"
+        if p.relative_to(PACKAGE).parts[0] != "cli" and p != ENTRY_POINT
         and any(m.startswith("uavdsl.cli") for m in imported_modules(p))
     ]
     assert offenders == []
