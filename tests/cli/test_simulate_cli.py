@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
+import pytest
 import yaml
 from typer.testing import CliRunner
 
@@ -18,7 +20,7 @@ def test_text_narrative_and_exit_0_on_success():
     r = runner.invoke(app, ["simulate", str(MISSIONS / "blocked_corridor.mission")])
     assert r.exit_code == 0, r.output
     assert "u1's move was refused" in r.output
-    assert "u1: explains it by block((6,3),(9,3))" in r.output
+    assert "explains it by block((6,3),(9,3))" in r.output
     assert "mission succeeded" in r.output
     assert "plan (predicted)" in r.output
 
@@ -87,3 +89,55 @@ def test_a_malformed_plan_exits_2(tmp_path):
     )
     assert r.exit_code == 2
     assert "not a plan document" in r.output
+
+
+@pytest.fixture(scope="module")
+def relay_failure_story() -> str:
+    r = runner.invoke(app, ["simulate", str(MISSIONS / "relay_failure.mission")])
+    assert r.exit_code == 0, r.output
+    return r.output
+
+
+def test_the_paper_s_story_fits_on_one_screen(relay_failure_story):
+    assert len(relay_failure_story.splitlines()) <= 40
+    assert max(len(line) for line in relay_failure_story.splitlines()) <= 120
+    assert "obs(" not in relay_failure_story
+    assert re.search(r"^steps 0-\d+: ", relay_failure_story, re.M)  # quiet steps folded
+
+
+def test_the_paper_s_story_tells_its_five_behaviours_in_words(relay_failure_story):
+    out = relay_failure_story
+    # The planner picks which twin flies to the targets: u1 is the one that takes t1.
+    u1 = re.search(r"(\w+) takes t1", out).group(1)
+    u2 = next(u for u in ("u1", "u2") if u != u1)
+    # 1. u2 bridges u1's first picture home.
+    assert f"the base receives t1 from {u1} through {u2}" in out
+    # 2. u2 takes the second picture over and brings it back into the relays' reach.
+    assert f"{u1} passes t2 to {u2}" in out and f"the base receives t2 from {u2}" in out
+    # 3. The relays fail; u2 notices, explains it by exactly the three, replans south.
+    assert "relays r5-r7 fail" in out
+    noticed = f"{u2} lost contact with hb and r1-r7; explains it by break(r5), break(r6), break(r7)"
+    assert noticed in out
+    assert f"{u2} replans: back to r4's range" in out
+    # 4. u1 at the meeting point finds u2 missing and explains it by u2 having aborted.
+    assert re.search(rf"{u1} lost contact with .*does not see {u2} at \(18, 18\)", out)
+    assert f"explains it by aborted({u2})" in out
+    # 5. They meet unexpectedly, share the last picture, and the mission succeeds.
+    assert f"{u1} passes t3 to {u2}" in out
+    assert "the base receives t3" in out
+    assert "mission succeeded: the base has every picture at step" in out
+
+
+def test_verbose_adds_the_raw_observations_and_every_call_s_statistics():
+    r = runner.invoke(app, ["simulate", str(MISSIONS / "uav_abort.mission"), "-v"])
+    assert r.exit_code == 0, r.output
+    assert "    obs(" in r.output
+    assert re.search(r"u1 calls at step 0: reality check sat \(\d+ ms", r.output)
+
+
+def test_quiet_prints_the_outcome_only():
+    r = runner.invoke(app, ["simulate", str(MISSIONS / "uav_abort.mission"), "--quiet"])
+    assert r.exit_code == 0, r.output
+    assert r.output.splitlines() == [
+        "mission succeeded: the base has every picture at step 12 (the plan promised 6)"
+    ]

@@ -17,10 +17,10 @@ import yaml
 
 from uavdsl.cli.app import app
 from uavdsl.cli.common import CannotRun, exit_cannot_run, load_mission, load_plan
-from uavdsl.model import Mission, Point
 from uavdsl.plan import Metrics
-from uavdsl.runtime.report import SimulationReport, StepRecord, trace_lines
+from uavdsl.runtime.report import SimulationReport, trace_lines
 from uavdsl.runtime.simulation import DEFAULT_TIME_LIMIT, PlanMismatch, simulate
+from uavdsl.runtime.story import calls_text, report_story
 
 __all__ = ["simulate_command", "format_report_text"]
 
@@ -37,50 +37,6 @@ class Strategy(enum.StrEnum):
     UNAWARE = "unaware"
 
 
-def _where(mission: Mission, p: Point) -> str:
-    return mission.place_label(p)
-
-
-def _step_lines(mission: Mission, rec: StepRecord, prev: StepRecord | None) -> list[str]:
-    moves = []
-    for u, s in rec.uavs.items():
-        before = prev.uavs[u].at if prev is not None else s.at
-        status = "" if s.status == "active" else f" [{s.status}]"
-        if before != s.at:
-            moves.append(f"{u} {_where(mission, before)} -> {_where(mission, s.at)}{status}")
-        else:
-            moves.append(f"{u} at {_where(mission, s.at)}{status}")
-    lines = [f"step {rec.step}: " + ", ".join(moves)]
-    for ev in rec.events:
-        what = ", ".join(ev.subjects)
-        if ev.place is not None:
-            what += f" to {_where(mission, ev.place)}"
-        if ev.pair is not None:
-            what = f"{_where(mission, ev.pair[0])} -- {_where(mission, ev.pair[1])}"
-        lines.append(f"  event: {ev.kind} {what}")
-    for u in rec.refused:
-        lines.append(f"  {u}'s move was refused (not a usable neighbour pair): it stayed")
-    base_group = next(g for g in rec.contact if mission.base in g)
-    others = [n for n in base_group if n != mission.base and n in mission.uavs]
-    if others:
-        lines.append(f"  in contact with the base: {', '.join(others)}")
-    new = [t for t, s in rec.received.items() if s == rec.step]
-    if new:
-        lines.append(f"  the base receives {', '.join(new)}")
-    for u, d in rec.agents.items():
-        for obs in d.unexpected:
-            lines.append(f"  {u}: unexpected {obs}")
-        if d.explanation is not None:
-            expl = ", ".join(d.explanation) if d.explanation else "nothing"
-            lines.append(f"  {u}: explains it by {expl}")
-        if d.note:
-            lines.append(f"  {u}: {d.note}")
-        if d.replanned and d.plan is not None:
-            route = " -> ".join(_where(mission, p) for p in d.plan)
-            lines.append(f"  {u}: new plan {route}")
-    return lines
-
-
 def _cell(m: Metrics, row: str, target: str | None = None) -> str:
     if row == "length":
         return "failed" if m.length is None else str(m.length)
@@ -92,32 +48,102 @@ def _cell(m: Metrics, row: str, target: str | None = None) -> str:
     return "/".join("-" if v is None else str(v) for v in (t.taken, t.received))
 
 
-def format_report_text(report: SimulationReport) -> str:
-    """The narrative: step by step, then the real metrics next to the plan's predicted ones."""
+WIDTH = 120
+"""What the agent noticed and how it explains it share a line when it fits in this width."""
+
+WORLD_FACTS = ("event", "take", "handover", "delivery")
+"""Story lines told on their step's line, after where the UAVs are."""
+
+
+def _outcome(report: SimulationReport) -> str:
+    m = report.metrics
+    if report.success:
+        plan = report.predicted.length
+        versus = "" if plan is None else f" (the plan promised {plan})"
+        return f"mission succeeded: the base has every picture at step {m.length}{versus}"
+    missing = [t for t, tm in m.targets.items() if tm.received is None]
+    return f"mission FAILED: at step {report.steps[-1].step} the base lacks {', '.join(missing)}"
+
+
+def _calls_at(report: SimulationReport, first: int, last: int) -> list[str]:
+    """``-v``: every reasoning call of every agent in steps ``first``-``last``."""
+    lines = []
+    for u, a in report.agents.items():
+        by_step: dict[int, list] = {}
+        for c in a.calls:
+            if first <= c.step <= last:
+                by_step.setdefault(c.step, []).append(c)
+        for step, calls in sorted(by_step.items()):
+            lines.append(f"    {u} calls at step {step}: {calls_text(calls)}")
+    return lines
+
+
+def _story_text(report: SimulationReport, verbose: bool) -> list[str]:
+    lines: list[str] = []
+    block: tuple[int, int] | None = None
+    previous = None
+
+    def close() -> None:
+        if verbose and block is not None:
+            lines.extend(_calls_at(report, *block))
+
+    for line in report_story(report):
+        if line.kind in ("step", "quiet"):
+            close()
+            block = (line.step, line.step if line.last is None else line.last)
+            lines.append(f"{line.steps}: {line.text}")
+        elif line.kind in WORLD_FACTS and lines and not lines[-1].startswith(" "):
+            lines[-1] += f"; {line.text}"
+        elif (
+            line.kind == "explanation"
+            and previous is not None
+            and previous.kind == "unexpected"
+            and previous.who == line.who
+            and len(lines[-1]) + len(line.text) < WIDTH
+            and not verbose
+        ):
+            lines[-1] += "; " + line.text.removeprefix(line.who + " ")
+        else:
+            lines.append(f"  {line.text}")
+            if verbose:
+                lines.extend(f"    {d}" for d in line.details)
+        previous = line
+    close()
+    return lines
+
+
+def format_report_text(
+    report: SimulationReport, *, verbose: bool = False, quiet: bool = False
+) -> str:
+    """The story of the simulation (``uavdsl.runtime.story``), then the metrics next to the plan's.
+
+    ``quiet``: the outcome line only. ``verbose``: the raw observations under
+    what each agent noticed, every new plan's full path, and every reasoning
+    call's statistics.
+    """
+    if quiet:
+        return _outcome(report)
     mission = report.mission
     mode = "replanning agents" if report.replan else "blind execution (--no-replan)"
-    lines = [
-        f"mission {mission.name}: simulating the {report.strategy} plan, {mode}, seed {report.seed}"
-    ]
-    prev = None
-    for rec in report.steps:
-        lines.extend(_step_lines(mission, rec, prev))
-        prev = rec
+    predicted = report.predicted
+    promise = (
+        "which fails"
+        if predicted.length is None
+        else f"length {predicted.length}, staleness {predicted.staleness}"
+    )
+    head = f"mission {mission.name}: the {report.strategy} plan ({promise})"
+    lines = [f"{head}, {mode}, seed {report.seed}"]
+    lines.extend(_story_text(report, verbose))
     lines.append("")
-    last = report.steps[-1].step
-    if report.success:
-        lines.append(
-            f"mission succeeded: the base has every picture at step {report.metrics.length}"
-        )
-    else:
-        missing = [t for t, m in report.metrics.targets.items() if m.received is None]
-        lines.append(f"mission FAILED: at step {last} the base lacks {', '.join(missing)}")
-    for u, a in report.agents.items():
-        if report.replan:
-            lines.append(
-                f"  {u}: {len(a.explanations)} explanations, {a.replans} replans"
-                + ("" if a.done_at is None else f", done at step {a.done_at}")
-            )
+    lines.append(_outcome(report))
+    if verbose:
+        for u, a in report.agents.items():
+            if report.replan:
+                lines.append(
+                    f"  {u}: {len(a.explanations)} explanations, {a.replans} replans, "
+                    f"{len(a.calls)} reasoning calls"
+                    + ("" if a.done_at is None else f", done at step {a.done_at}")
+                )
     rows = [("length", "length", None), ("total staleness", "staleness", None)]
     rows += [(f"{t} taken/received", "target", t) for t in mission.targets]
     table = [["metrics", "plan (predicted)", "simulation (real)"]]
@@ -125,7 +151,6 @@ def format_report_text(report: SimulationReport) -> str:
         [label, _cell(report.predicted, r, t), _cell(report.metrics, r, t)] for label, r, t in rows
     ]
     widths = [max(len(r[i]) for r in table) for i in range(3)]
-    lines.append("")
     lines.extend(
         "  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in table
     )
@@ -159,6 +184,17 @@ def simulate_command(
         float,
         typer.Option("--time-limit", min=0.01, help="Seconds allowed to each reasoning call."),
     ] = DEFAULT_TIME_LIMIT,
+    verbose: Annotated[
+        bool,
+        typer.Option(
+            "--verbose",
+            "-v",
+            help="Add the raw observations and every reasoning call's statistics.",
+        ),
+    ] = False,
+    quiet: Annotated[
+        bool, typer.Option("--quiet", "-q", help="Print the outcome only (text format).")
+    ] = False,
 ) -> None:
     """Simulate a mission: agents observe, explain surprises and replan (spec section 6)."""
     try:
@@ -183,7 +219,7 @@ def simulate_command(
         except OSError as exc:
             exit_cannot_run(f"{trace}: cannot write the trace: {exc}")
     if output is OutputFormat.TEXT:
-        typer.echo(format_report_text(report))
+        typer.echo(format_report_text(report, verbose=verbose, quiet=quiet))
     elif output is OutputFormat.JSON:
         typer.echo(json.dumps(report.to_dict(), indent=2, sort_keys=True))
     else:

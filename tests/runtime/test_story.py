@@ -1,0 +1,83 @@
+"""The story of a simulation in words (uavdsl.runtime.story): names, observations, folding."""
+
+from __future__ import annotations
+
+from tests.render.conftest import paper_mission
+from tests.render.tracebuilder import build_trace
+from uavdsl.runtime.story import StoryLine, name_list, noticed_text, story
+
+ORDER = ("hb", "r1", "r2", "r3", "r4", "r5", "r6", "r7", "r10", "u1", "u2")
+
+
+def test_runs_of_three_or_more_numbered_names_are_compressed():
+    assert name_list(["r7", "hb", "r1", "r2", "r3", "r4", "r5", "r6"], ORDER) == "hb and r1-r7"
+    assert name_list(["r1", "r2"], ORDER) == "r1 and r2"
+    assert name_list(["r5", "r6", "r7", "u2", "hb"], ORDER) == "hb, r5-r7 and u2"
+
+
+def test_names_outside_the_order_sort_naturally():
+    assert name_list(["x10", "x9", "x2"]) == "x2, x9 and x10"
+
+
+def test_lost_contacts_and_missing_uavs_in_words():
+    m = paper_mission()
+    obs = [f"obs(in_contact(u1,{n}),false,18)" for n in ("hb", "r1", "r2", "r3", "u2")]
+    obs.append("obs(at(u2,(18,18)),false,18)")
+    assert noticed_text(m, "u1", obs) == (
+        "lost contact with hb, r1-r3 and u2 and does not see u2 at (18, 18)"
+    )
+
+
+def test_a_uav_seen_elsewhere_and_the_base_s_pictures_in_words():
+    m = paper_mission()
+    obs = ["obs(at(u2,(15,21)),true,19)", "obs(at(u2,(15,18)),false,19)", "obs(has(hb,t3),true,19)"]
+    assert noticed_text(m, "u1", obs) == (
+        "sees u2 at (15, 21), not at (15, 18) and learns that hb has t3"
+    )
+
+
+def test_the_same_lost_contacts_again_are_not_news():
+    m = paper_mission()
+    obs = ["obs(in_contact(u1,hb),false,9)", "obs(at(u2,(3,3)),true,9)"]
+    assert noticed_text(m, "u1", obs, known=frozenset({"hb"})) == "sees u2 at (3, 3)"
+
+
+def _paper_story() -> tuple[StoryLine, ...]:
+    m = paper_mission()
+    u1 = [(0, 0), (3, 3), (6, 6), (9, 9), (12, 12), (12, 15), (12, 18), (12, 21)]
+    u2 = [(0, 0), (3, 3), (6, 6), (9, 9), (9, 12), (9, 12), (9, 12), (9, 12)]
+    agents = {
+        6: {
+            "u2": {
+                "unexpected": ["obs(in_contact(u2,hb),false,6)", "obs(in_contact(u2,r1),false,6)"],
+                "explanation": ["break(r7)", "break(r5)", "break(r6)"],
+                "replanned": True,
+                "plan": [[9, 12], [9, 9], [6, 6]],
+            }
+        }
+    }
+    lines = build_trace(
+        m, {"u1": u1, "u2": u2}, steps=8, failures={6: ["r5", "r6", "r7"]}, agents=agents
+    )
+    return story(m, lines[0]["plan"], lines[1:-1])
+
+
+def test_quiet_steps_fold_into_one_line():
+    quiet = [line for line in _paper_story() if line.kind == "quiet"]
+    assert quiet[0].steps == "steps 0-5"
+    assert quiet[0].text == "u1 flies hb -> (12, 15), u2 flies hb -> r5"
+    assert quiet[-1].text.endswith("u2 holds at r5")
+
+
+def test_the_explanation_is_told_in_canonical_order_and_the_event_at_its_step():
+    lines = _paper_story()
+    at6 = [(line.kind, line.text) for line in lines if line.step == 6]
+    assert ("event", "relays r5-r7 fail") in at6
+    assert ("unexpected", "u2 lost contact with hb and r1") in at6
+    assert ("explanation", "u2 explains it by break(r5), break(r6), break(r7)") in at6
+    assert ("replanned", "u2 replans: to r3") in at6
+
+
+def test_a_new_plan_keeps_its_full_path_for_verbose_output():
+    (replan,) = [line for line in _paper_story() if line.kind == "replanned"]
+    assert replan.details == ("r5 -> (9, 9) -> r3",)
