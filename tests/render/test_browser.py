@@ -162,10 +162,12 @@ def test_the_log_shows_what_the_agents_did_up_to_the_step(browser, replay, tmp_p
     dom = load(browser, replay, "step=6", tmp_path)
     now = [(a["data-who"], a["data-kind"]) for tag, a, _ in dom.elements if a.get("class") == "now"]
     assert ("u2", "explanation") in now and ("world", "event") in now
-    future = [a["data-step"] for tag, a, _ in dom.elements if a.get("class") == "future"]
-    assert future and set(future) == {"8"}  # u1's surprise at step 8 is not shown yet
+    future = [a for tag, a, _ in dom.elements if a.get("class") == "future"]
+    assert future and all(int(a["data-step"]) > 6 for a in future)
+    # u1's surprise at step 8 is not shown yet
+    assert ("u1", "explanation") in [(a["data-who"], a["data-kind"]) for a in future]
     (_, _, text) = dom.one(id="step-events")
-    assert "break(r5)" in text and "replanned" in text
+    assert "u2 explains it by break(r5)" in text and "u2 replans: " in text
 
 
 def test_the_panel_shows_pictures_held_and_what_the_base_has(browser, replay, tmp_path):

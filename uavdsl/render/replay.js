@@ -201,54 +201,37 @@
     var events = document.getElementById("step-events");
     events.textContent = "";
     logEntries.forEach(function (entry) {
-      if (entry.step === s) { events.appendChild(entry.render()); }
+      if (entry.step <= s && s <= entry.last) { events.appendChild(entry.render()); }
     });
 
     var now = null;
     Array.prototype.forEach.call(document.querySelectorAll("#log li"), function (li) {
       var t = Number(li.getAttribute("data-step"));
-      li.className = t > s ? "future" : (t === s ? "now" : "past");
+      var l = Number(li.getAttribute("data-last"));
+      li.className = t > s ? "future" : (l >= s ? "now" : "past");
       if (t <= s) { now = li; }
     });
     var log = document.getElementById("log");
     if (now) { log.scrollTop = Math.max(0, now.offsetTop - log.offsetTop - log.clientHeight + now.offsetHeight + 4); }
   }
 
-  /* One log entry per world event and per agent report, in step order. */
-  var logEntries = [];
-  steps.forEach(function (rec) {
-    rec.events.forEach(function (ev) {
-      var what = ev.kind + " " + ev.subjects.join(", ");
-      if (ev.place) { what += " to " + placeLabel(ev.place); }
-      logEntries.push(entry(rec.step, "world", "event", [what]));
-    });
-    rec.refused.forEach(function (what) {
-      logEntries.push(entry(rec.step, "world", "refused", [what], true));
-    });
-    Object.keys(rec.agents).forEach(function (u) {
-      var a = rec.agents[u];
-      if (a.unexpected.length) { logEntries.push(entry(rec.step, u, "unexpected", a.unexpected)); }
-      if (a.explanation.length) { logEntries.push(entry(rec.step, u, "explanation", a.explanation)); }
-      if (a.replanned) {
-        var path = a.plan.map(placeLabel).join(" \u2192 ");
-        logEntries.push(entry(rec.step, u, "replanned", [path || "(empty plan)"]));
-      }
-      if (a.note) { logEntries.push(entry(rec.step, u, "note", [a.note], true)); }
-    });
-  });
+  /* The log: the story of the simulation as uavdsl simulate tells it (uavdsl/runtime/story.py
+     computes the lines; the page only shows them). One entry per line, in step order; a folded
+     run of quiet steps belongs to its first step. */
+  var logEntries = (data.story || []).map(function (line) { return entry(line); });
 
-  function entry(step, who, kind, items, plain) {
+  function entry(line) {
     return {
-      step: step,
+      step: line.step,
+      last: line.last,
       render: function () {
-        var li = htmlEl("li", { "data-step": step, "data-who": who, "data-kind": kind });
-        li.appendChild(htmlEl("span", { "class": "step" }, "step " + step + " "));
-        li.appendChild(htmlEl("span", { "class": "who" }, who + " "));
-        li.appendChild(htmlEl("span", { "class": "kind" }, kind + ": "));
-        items.forEach(function (item, i) {
-          if (i) { li.appendChild(document.createTextNode(", ")); }
-          li.appendChild(plain ? document.createTextNode(item) : htmlEl("code", {}, item));
+        var li = htmlEl("li", {
+          "data-step": line.step, "data-last": line.last, "data-who": line.who, "data-kind": line.kind
         });
+        var heading = line.kind === "step" || line.kind === "quiet";
+        var steps = line.last > line.step ? "steps " + line.step + "-" + line.last : "step " + line.step;
+        li.appendChild(htmlEl("span", { "class": "step" }, heading ? steps + ": " : ""));
+        li.appendChild(htmlEl("span", { "class": heading ? "where" : "text" }, line.text));
         return li;
       }
     };

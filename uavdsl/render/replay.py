@@ -22,6 +22,7 @@ from uavdsl.model import Mission, Point
 from uavdsl.render.layout import fan_out, uav_colour
 from uavdsl.render.mapview import MapStyle, draw_map, drawn_objects
 from uavdsl.render.trace import Trace
+from uavdsl.runtime.story import story
 
 __all__ = ["render_replay", "embed_json"]
 
@@ -94,6 +95,12 @@ def _meta(mission: Mission, trace: Trace) -> str:
     return " \u00b7 ".join(parts)
 
 
+def _story(mission: Mission, trace: Trace) -> list[dict[str, Any]]:
+    """The log's lines: the story ``uavdsl simulate`` tells, in the same words."""
+    plan = {u: [(p[0], p[1]) for p in path] for u, path in trace.header["plan"].items()}
+    return [line.to_dict() for line in story(mission, plan, trace.steps)]
+
+
 def render_replay(mission: Mission, trace: Trace, *, style: MapStyle | None = None) -> str:
     """The replay page for ``trace`` over ``mission``; check them with ``trace_problems`` first.
 
@@ -109,7 +116,9 @@ def render_replay(mission: Mission, trace: Trace, *, style: MapStyle | None = No
         "LAST": str(len(trace.steps) - 1),
         "CSS": _asset("replay.css").rstrip("\n"),
         "MAP": svg.rstrip("\n"),
-        "DATA": embed_json({"trace": trace.to_dict(), "layout": layout}),
+        "DATA": embed_json(
+            {"trace": trace.to_dict(), "layout": layout, "story": _story(mission, trace)}
+        ),
         "JS": _asset("replay.js").rstrip("\n"),
     }
     # One pass over the template, so text inside the inserted parts is never substituted.
