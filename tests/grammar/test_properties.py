@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 from uavdsl.diagnostics import Diagnostic, MissionError
 from uavdsl.grammar import ast
 from uavdsl.grammar.loader import decode_source, load
-from uavdsl.grammar.parser import parse
+from uavdsl.grammar.parser import MAX_SYNTAX_ERRORS, parse
 from uavdsl.grammar.syntax import KEYWORDS
 
 SETTINGS = settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -49,10 +49,13 @@ def parse_or_diagnose(text: str) -> tuple[ast.MissionFile | None, tuple[Diagnost
     try:
         return parse(text, "p.mission"), ()
     except MissionError as error:
-        assert len(error.diagnostics) == 1
-        (d,) = error.diagnostics
-        assert re.fullmatch(r"E0\d\d", d.code)
-        assert d.message and _within(d, text), (d, text)
+        # One diagnostic per broken statement (the parser recovers), in the text's order.
+        assert 1 <= len(error.diagnostics) <= MAX_SYNTAX_ERRORS
+        lines = [d.span.line for d in error.diagnostics]
+        assert lines == sorted(lines), (error.diagnostics, text)
+        for d in error.diagnostics:
+            assert re.fullmatch(r"E0\d\d", d.code)
+            assert d.message and _within(d, text), (d, text)
         return None, error.diagnostics
 
 

@@ -27,7 +27,7 @@ from lark import Token, UnexpectedCharacters, UnexpectedInput
 from uavdsl.diagnostics import Diagnostic, Span
 from uavdsl.grammar.syntax import EVENT_KEYWORDS, KEYWORDS, STATEMENT_KEYWORDS, mission_parser
 
-__all__ = ["syntax_diagnostic", "EXAMPLES", "SYNTAX_TEMPLATES"]
+__all__ = ["syntax_diagnostic", "statement_bounds", "EXAMPLES", "SYNTAX_TEMPLATES"]
 
 SYNTAX_TEMPLATES: dict[str, str] = {
     "mission": "mission NAME",
@@ -197,6 +197,37 @@ def _scan(text: str, offset: int) -> _Scanned:
         previous = (lexeme, line, column, column + len(lexeme))
     event_word = lexemes[4] if statement_word == "at" and len(lexemes) == 5 else None
     return _Scanned(tuple(parens), previous, statement_word, event_word)
+
+
+def statement_bounds(text: str, offset: int) -> tuple[int, int]:
+    """Where the statement around ``offset`` starts, and the end of the line of ``offset``.
+
+    A statement continues on the next line inside ``( )`` and after a comma, as
+    the parser reads it. The end is the offset of the line break after
+    ``offset`` (or the end of the text): the parser recovers from a syntax error
+    by setting this part aside and reading on from the next line.
+    """
+    start, parens, previous = 0, 0, ""
+    fresh = True  # the next lexeme starts a statement
+    for match in _LEXEME.finditer(text, 0, offset):
+        kind, lexeme = match.lastgroup, match.group()
+        if kind == "newline":
+            if not parens and previous != ",":
+                fresh = True
+            continue
+        if kind in ("comment", "space"):
+            continue
+        if fresh:
+            start, parens, fresh = match.start(), 0, False
+        if lexeme == "(":
+            parens += 1
+        elif lexeme == ")" and parens:
+            parens -= 1
+        previous = lexeme
+    if fresh:  # the error is on a line of its own (a stray token after a line break)
+        start = text.rfind("\n", 0, offset) + 1
+    end = text.find("\n", offset)
+    return start, len(text) if end < 0 else end
 
 
 @dataclass(frozen=True)
@@ -481,11 +512,46 @@ def _by_expectation(
         expected <= {"STEP", "INT", "COLON"} or expected >= _EVENT_TERMINALS
     ):
         return _unknown_event(found, expected, context, path)
+    if (diagnostic := _unit_after_number(found, expected, context, path)) is not None:
+        return diagnostic
     if "COMMA" in expected and found.type in ("NAME", "INT", "LPAR"):
         return _missing_comma(found, expected, context, path)
     if expected == {"AT"}:
         return _missing_at(found, expected, context, path)
     return _shaped()(found, expected, context, path)
+
+
+_UNITS = {
+    "radio": "ranges are in grid units",
+    "move": "ranges are in grid units",
+    "sensing": "ranges are in grid units",
+    "horizon": "the horizon is a number of steps",
+}
+
+
+def _unit_after_number(
+    found: _Found, expected: frozenset[str], context: _Scanned, path: str
+) -> Diagnostic | None:
+    """`radio range 800 m`: a unit after a number, where the language has none."""
+    previous = context.previous
+    word = context.statement_word
+    if not (
+        found.type == "NAME"
+        and not found.first_on_line
+        and previous is not None
+        and previous[0].lstrip("-").isdigit()
+        and expected & {"_NL", "$END"}
+        and word in _UNITS
+    ):
+        return None
+    return _diagnostic(
+        "E010",
+        f"`{found.value}` after the number: {_UNITS[word]}, written without a unit",
+        found,
+        path,
+        help=f"write `{word} {'range ' if word != 'horizon' else ''}{previous[0]}`; "
+        "scale the grid if a unit of yours is not one grid unit",
+    )
 
 
 def _unknown_statement(found: _Found, path: str) -> Diagnostic:
@@ -510,7 +576,11 @@ def _unknown_statement(found: _Found, path: str) -> Diagnostic:
 
 
 def _closest(word: str, candidates: Iterable[str]) -> str | None:
-    matches = difflib.get_close_matches(word, list(candidates), n=1, cutoff=0.6)
+    """The candidate the word is a slip of: a case slip (`UAV`) first, else the closest spelling."""
+    candidates = list(candidates)
+    if word.lower() in candidates:
+        return word.lower()
+    matches = difflib.get_close_matches(word, candidates, n=1, cutoff=0.6)
     return matches[0] if matches else None
 
 
@@ -554,6 +624,15 @@ def _unexpected_character(error: UnexpectedCharacters, text: str, path: str) -> 
             'unterminated string: the closing `"` is missing',
             Span(path, line, column, line, column + max(length, 1)),
             help='a string ends on its own line with `"`',
+        )
+    before = text[error.pos_in_stream - 1 : error.pos_in_stream]
+    after = text[error.pos_in_stream + 1 : error.pos_in_stream + 2]
+    if char == "." and before.isdigit() and after.isdigit():
+        return Diagnostic(
+            "E018",
+            f"unexpected `{char}` in a number: coordinates and ranges are integer grid units",
+            Span(path, line, column, line, column + 1),
+            help="write a whole number such as `6`; scale the grid for finer positions",
         )
     shown = f"`{char}`" if char.isprintable() and not char.isspace() else f"U+{ord(char):04X}"
     help = _CHARACTER_HELP.get(char)

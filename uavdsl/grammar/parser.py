@@ -3,27 +3,33 @@
 Lark parses with the grammar of ``mission.lark`` and builds the AST nodes of
 :mod:`uavdsl.grammar.ast` as it reduces each rule (callbacks in
 :mod:`uavdsl.grammar.build`; no parse tree is built), giving every node the
-span of the text it came from. Syntax errors become one located
-:class:`~uavdsl.diagnostics.Diagnostic` (the first error in the file), raised
-as :class:`~uavdsl.diagnostics.MissionError`; no Lark exception escapes.
+span of the text it came from. Syntax errors become located
+:class:`~uavdsl.diagnostics.Diagnostic` values (one per broken statement: the
+parser recovers at the next statement), raised together as
+:class:`~uavdsl.diagnostics.MissionError`; no Lark exception escapes.
 """
 
 from __future__ import annotations
 
+import re
 import threading
 
-from lark import Token, UnexpectedInput
+from lark import Token, UnexpectedCharacters, UnexpectedInput
 
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.grammar import ast
 from uavdsl.grammar.build import Description
-from uavdsl.grammar.errors import syntax_diagnostic
+from uavdsl.grammar.errors import statement_bounds, syntax_diagnostic
 from uavdsl.grammar.syntax import TokenProblem, mission_parser
 
-__all__ = ["parse", "token_span"]
+__all__ = ["MAX_SYNTAX_ERRORS", "parse", "token_span"]
 
 _PARSE_LOCK = threading.Lock()
 """The parser and its AST builder are shared; the builder holds the file name of one parse."""
+
+
+MAX_SYNTAX_ERRORS = 20
+"""Syntax errors reported for one file; past this many, the rest of the file is not read."""
 
 
 def parse(text: str, path: str) -> ast.MissionFile:
@@ -32,33 +38,63 @@ def parse(text: str, path: str) -> ast.MissionFile:
     Includes are not followed here (see :func:`uavdsl.grammar.loader.load`).
     Safe to call from several threads (parses are serialised).
 
+    After a syntax error the parser recovers at the next statement: the
+    statement with the error is set aside (blanked, so every position stays
+    where it is) and the rest of the file is parsed again, so that one run
+    reports every syntax error, up to :data:`MAX_SYNTAX_ERRORS`.
+
     Raises
     ------
     MissionError
-        With exactly one diagnostic: the first syntax error in the text.
+        With one diagnostic per syntax error, in the order of the text.
     """
+    diagnostics: list[Diagnostic] = []
+    current = text
+    done_to = 0  # everything before this offset has been set aside already
+    while True:
+        failure = _parse_once(current, path)
+        if isinstance(failure, list):
+            statements = failure
+            break
+        error, offset = failure
+        if isinstance(error, TokenProblem):
+            diagnostics.append(
+                Diagnostic(
+                    error.code, error.message, token_span(path, error.token), help=error.help
+                )
+            )
+        else:
+            diagnostics.append(syntax_diagnostic(error, current, path))
+        start, end = statement_bounds(current, offset)
+        if end <= done_to or len(diagnostics) >= MAX_SYNTAX_ERRORS or end >= len(current):
+            raise MissionError(diagnostics)
+        current = current[:start] + _blank(current[start:end]) + current[end:]
+        done_to = end
+    if diagnostics:
+        raise MissionError(diagnostics)
+    return ast.MissionFile(path, _attach_description(statements, path))
+
+
+def _parse_once(text: str, path: str) -> list | tuple[TokenProblem | UnexpectedInput, int]:
+    """The statements of ``text``, or its first syntax error and the offset it was found at."""
     parser = mission_parser()
-    failure: TokenProblem | UnexpectedInput | None = None
     with _PARSE_LOCK:
         parser.options.transformer.path = path
         try:
-            statements = parser.parse(text)
-        except (TokenProblem, UnexpectedInput) as error:
-            failure = error
-    if isinstance(failure, TokenProblem):
-        raise MissionError(
-            [
-                Diagnostic(
-                    failure.code,
-                    failure.message,
-                    token_span(path, failure.token),
-                    help=failure.help,
-                )
-            ]
-        ) from None
-    if failure is not None:
-        raise MissionError([syntax_diagnostic(failure, text, path)]) from None
-    return ast.MissionFile(path, _attach_description(statements, path))
+            return parser.parse(text)
+        except TokenProblem as error:
+            return error, error.token.start_pos or 0
+        except UnexpectedCharacters as error:
+            return error, error.pos_in_stream
+        except UnexpectedInput as error:
+            token = getattr(error, "token", None)
+            at_end = token is None or token.type == "$END"
+            return error, len(text) if at_end else token.start_pos
+
+
+def _blank(text: str) -> str:
+    """The same text with every character but the line breaks replaced by spaces."""
+    return re.sub(r"[^\r\n]", " ", text)
 
 
 def token_span(path: str, token: Token) -> Span:

@@ -46,6 +46,16 @@ fails:
     7
   expect:
   - '7:1'
+- name: a unit after a range
+  mission: |
+    mission m
+    radio range 800 m
+    move range 3
+    base hb at (0, 0)
+    target t1 at (3, 0)
+    uav u1 at hb
+  expect:
+  - '2:17'
 passes:
 - name: a link with --
   mission: |

@@ -32,6 +32,17 @@ fails:
     relay r1 at (0, - 6)
   expect:
   - '7:17'
+- name: a decimal coordinate
+  mission: |
+    mission m
+    radio range 7
+    move range 3
+    base hb at (0, 0)
+    target t1 at (3, 0)
+    uav u1 at hb
+    relay r1 at (6.5, 0)
+  expect:
+  - '7:15'
 passes:
 - name: negative coordinates
   mission: |
