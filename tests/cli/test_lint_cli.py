@@ -43,7 +43,7 @@ def files(tmp_path: Path, monkeypatch) -> Path:
 def test_validate_a_clean_file_exits_0_with_a_summary_on_stderr(files: Path) -> None:
     result = invoke("validate", "clean.mission")
     assert (result.exit_code, result.stdout) == (0, "")
-    assert result.stderr == "0 errors, 0 warnings in 1 file\n"
+    assert result.stderr == "0 errors in 1 file (run `uavdsl lint` for warnings)\n"
 
 
 def test_validate_an_erroneous_file_exits_1_with_carets(files: Path) -> None:
@@ -55,12 +55,13 @@ def test_validate_an_erroneous_file_exits_1_with_carets(files: Path) -> None:
         "7 | uav u2 at bh",
         "  |           ^^",
     ]
-    assert result.stderr == "1 error, 0 warnings in 1 file\n"
+    assert result.stderr == "1 error in 1 file (run `uavdsl lint` for warnings)\n"
 
 
 def test_validate_does_not_report_warnings(files: Path) -> None:
     result = invoke("validate", "warns.mission")
     assert (result.exit_code, result.stdout) == (0, "")
+    assert "0 warnings" not in result.stderr and "uavdsl lint" in result.stderr
 
 
 def test_lint_reports_warnings_but_exits_0(files: Path) -> None:

@@ -47,11 +47,18 @@ def _plural(n: int, word: str) -> str:
     return f"{n} {word}{'' if n == 1 else 's'}"
 
 
-def summary(report: Report) -> str:
-    """The one-line count shown on stderr after text output."""
+def summary(report: Report, *, linted: bool = True) -> str:
+    """The one-line count shown on stderr after text output.
+
+    ``validate`` does not look for warnings, so it does not count them (a "0
+    warnings" there would claim a file is free of them): it says where they are.
+    """
+    files = _plural(report.file_count, "file")
+    if not linted:
+        return f"{_plural(report.error_count, 'error')} in {files} (run `uavdsl lint` for warnings)"
     return (
         f"{_plural(report.error_count, 'error')}, {_plural(report.warning_count, 'warning')} "
-        f"in {_plural(report.file_count, 'file')}"
+        f"in {files}"
     )
 
 
@@ -70,7 +77,7 @@ def _run(paths: list[str], fmt: OutputFormat, *, with_lint: bool, strict: bool) 
         typer.echo(f"uavdsl: error: {problem.path}: {problem.reason}", err=True)
     typer.echo(RENDERERS[fmt.value](report.diagnostics, report.sources), nl=False)
     if fmt is OutputFormat.text and report.files:
-        typer.echo(summary(report), err=True)
+        typer.echo(summary(report, linted=with_lint), err=True)
     return exit_code(report, strict=strict)
 
 
