@@ -141,3 +141,16 @@ def test_quiet_prints_the_outcome_only():
     assert r.output.splitlines() == [
         "mission succeeded: the base has every picture at step 12 (the plan promised 6)"
     ]
+
+
+def test_a_plan_of_another_mission_is_the_same_coded_error_as_in_render(tmp_path):
+    plan_file = tmp_path / "plan.json"
+    r = runner.invoke(app, ["plan", str(MISSIONS / "bridge.mission"), "--format", "json"])
+    plan_file.write_text(r.output)
+    args = [str(MISSIONS / "fly_home.mission"), "--plan", str(plan_file)]
+    simulated = runner.invoke(app, ["simulate", *args])
+    rendered = runner.invoke(app, ["render", *args, "-o", str(tmp_path / "map.svg")])
+    assert simulated.exit_code == rendered.exit_code == 2
+    expected = f"{plan_file}:1:1: E902 the plan is for mission 'bridge', not 'fly_home'"
+    assert simulated.output.splitlines()[0] == expected
+    assert rendered.output.splitlines()[0] == expected

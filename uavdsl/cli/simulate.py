@@ -16,7 +16,13 @@ import typer
 import yaml
 
 from uavdsl.cli.app import app
-from uavdsl.cli.common import CannotRun, exit_cannot_run, load_mission, load_plan
+from uavdsl.cli.common import (
+    CannotRun,
+    exit_cannot_run,
+    load_mission,
+    load_plan,
+    render_diagnostics,
+)
 from uavdsl.plan import Metrics
 from uavdsl.runtime.report import SimulationReport, trace_lines
 from uavdsl.runtime.simulation import DEFAULT_TIME_LIMIT, PlanMismatch, simulate
@@ -157,6 +163,15 @@ def format_report_text(
     return "\n".join(lines)
 
 
+def _mismatch(plan_file: Path | None, reason: str) -> str:
+    """A plan of another mission: the same located ``E902`` as ``uavdsl render`` gives."""
+    from uavdsl.diagnostics import Diagnostic, Span
+    from uavdsl.render.codes import PLAN_MISMATCH
+
+    where = Span.point(str(plan_file) if plan_file is not None else "<plan>")
+    return render_diagnostics([Diagnostic(PLAN_MISMATCH, reason, where)])
+
+
 @app.command("simulate")
 def simulate_command(
     mission_file: Annotated[Path, typer.Argument(metavar="FILE", help="The .mission file.")],
@@ -212,7 +227,7 @@ def simulate_command(
     except CannotRun as exc:
         exit_cannot_run(exc)
     except PlanMismatch as exc:
-        exit_cannot_run(f"{plan_file}: {exc}")
+        exit_cannot_run(_mismatch(plan_file, str(exc)))
     if trace is not None:
         try:
             trace.write_text("".join(line + "\n" for line in trace_lines(report)), encoding="utf-8")
