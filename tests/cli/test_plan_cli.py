@@ -105,6 +105,19 @@ def test_no_plan_exits_1_with_the_reason(tmp_path: Path) -> None:
     assert "help: raise the horizon to at least 4" in result.stdout
 
 
+def test_an_unreachable_target_is_not_advised_a_larger_horizon(tmp_path: Path) -> None:
+    path = tmp_path / "unreachable.mission"
+    path.write_text(
+        "mission unreachable\nradio range 7\nmove range 3\nbase hb at (0, 0)\n"
+        "target t1 at (30, 30)\nwaypoints from (0, 0) to (6, 6) step 3\nuav u1 at hb\n"
+    )
+    result = runner.invoke(app, ["plan", str(path)])
+    assert result.exit_code == 1
+    assert "cause: W101 no UAV can reach target `t1`" in result.stdout
+    assert "horizon" not in result.stdout.split("help:")[1]
+    assert "help: connect the target" in result.stdout
+
+
 def test_bad_mission_exits_2_with_diagnostics(tmp_path: Path) -> None:
     path = _mission(tmp_path, BRIDGE.replace("target t1 at (4, 0)", "target t1 at nowhere"))
     result = runner.invoke(app, ["plan", str(path)])

@@ -538,11 +538,18 @@ def _no_plan(
     causes = list(_lint_causes(mission))
     bound = program.length_bound
     suggestion = "raise the horizon, add relays or waypoints, or use more UAVs"
+    unreachable = any(c.startswith("W101") for c in causes) or (bound is None and not causes)
     if bound is None and not causes:
         causes.append("a target cannot be reached by any UAV through neighbour pairs")
     elif bound is not None and bound > mission.horizon:
         causes.append(f"under strategy {program.strategy}, every plan needs at least {bound} steps")
         suggestion = f"raise the horizon to at least {bound}"
+    if unreachable:
+        # No horizon helps a target that no chain of neighbour pairs leads to.
+        suggestion = (
+            "connect the target: add waypoints within the move range of it, "
+            "or a `link` to it, or raise the move range"
+        )
     return NoPlan(
         f"no plan reaches the goal within horizon {mission.horizon}",
         stats=stats,
