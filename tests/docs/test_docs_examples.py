@@ -73,3 +73,16 @@ def test_the_language_tour_is_a_valid_mission(tmp_path: Path) -> None:
         path.write_text(text, encoding="utf-8")
         result = CliRunner().invoke(app, ["validate", str(path)])
         assert result.exit_code == 0, result.output
+
+
+def test_the_language_tour_is_not_named_like_a_bundled_mission() -> None:
+    reference = (ROOT / "docs" / "language.md").read_text(encoding="utf-8")
+    tour = next(b for b in FENCE.findall(reference) if b.startswith("mission "))
+    name = tour.split()[1]
+    bundled = {p.stem for p in (ROOT / "missions").rglob("*.mission")}
+    declared = {
+        m.group(1)
+        for p in (ROOT / "missions").rglob("*.mission")
+        if (m := re.search(r"^mission (\w+)", p.read_text(encoding="utf-8"), re.M))
+    }
+    assert name not in bundled | declared
