@@ -86,3 +86,14 @@ def test_the_language_tour_is_not_named_like_a_bundled_mission() -> None:
         if (m := re.search(r"^mission (\w+)", p.read_text(encoding="utf-8"), re.M))
     }
     assert name not in bundled | declared
+
+
+def test_every_code_the_package_can_report_is_in_the_diagnostics_doc() -> None:
+    """Any `E`/`W`/`P` code written in the package's source has its section (all families)."""
+    doc = (ROOT / "docs" / "diagnostics.md").read_text(encoding="utf-8")
+    documented = set(re.findall(r"^### ([EWP]\d{3}) ", doc, re.M))
+    used: set[str] = set()
+    for path in (ROOT / "uavdsl").rglob("*.py"):
+        used.update(re.findall(r"[\"']([EWP]\d{3})[\"']", path.read_text(encoding="utf-8")))
+    assert used, "the package reports coded problems"
+    assert sorted(used - documented) == []

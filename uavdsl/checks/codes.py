@@ -30,7 +30,7 @@ RULES: tuple[Rule, ...] = (
         "A name is declared twice; names are unique across all kinds of object.",
         _m("base hb at (0, 0)", "target t1 at (3, 0)", "relay t1 at (0, 3)", "uav u1 at hb"),
         _m("base hb at (0, 0)", "target t1 at (3, 0)", "relay r1 at (0, 3)", "uav u1 at hb"),
-        "Bases, relays, targets, waypoints and UAVs share one namespace (spec section 1). "
+        "Bases, relays, targets, waypoints and UAVs share one namespace (docs/language.md). "
         "The diagnostic points at the second declaration and carries a note at the first.",
     ),
     Rule(
@@ -59,7 +59,7 @@ RULES: tuple[Rule, ...] = (
         "radio range 7\nmission m\nmove range 3\n" + "".join(s + "\n" for s in _BASIC),
         _m(*_BASIC),
         "The `mission` statement is required and must be the first statement of the "
-        "root file (spec section 2). Fragments meant only for `include` may omit it, but "
+        "root file (docs/language.md). Fragments meant only for `include` may omit it, but "
         "then they cannot be checked on their own.",
     ),
     Rule(
@@ -92,7 +92,7 @@ RULES: tuple[Rule, ...] = (
         "`radio range` or `move range` is missing.",
         "mission m\nradio range 7\n" + "".join(s + "\n" for s in _BASIC),
         _m(*_BASIC),
-        "Both ranges are required (spec section 2); `sensing range` defaults to the move "
+        "Both ranges are required (docs/language.md); `sensing range` defaults to the move "
         "range. Reported at the `mission` statement, once per missing range.",
     ),
     Rule(
@@ -157,7 +157,7 @@ RULES: tuple[Rule, ...] = (
         "A `link`, `nofly`, `block` or `unblock` pair names the same location twice.",
         _m(*_BASIC, "link hb -- (0, 0)"),
         _m(*_BASIC, "link hb -- t1"),
-        "Neighbours are distinct locations (spec section 3), so a pair from a location to "
+        "Neighbours are distinct locations (docs/world-model.md), so a pair from a location to "
         "itself means nothing and is refused.",
     ),
     Rule(
@@ -227,7 +227,7 @@ RULES: tuple[Rule, ...] = (
         "Even an optimistic bound says a target's picture cannot reach the base in time.",
         _m(*_BASIC, "target t2 at (9, 0)", "horizon 2", "waypoint w1 at (6, 0)"),
         _m(*_BASIC, "target t2 at (9, 0)", "horizon 4", "waypoint w1 at (6, 0)"),
-        "A sound lower bound on `received(t)` under the ideal network of spec section 3: "
+        "A sound lower bound on `received(t)` under the ideal network of docs/world-model.md: "
         "the earliest step a UAV can stand at the target, and the earliest step any UAV can "
         "be within radio range of the base or of a relay statically linked to it; with a "
         "single UAV, the time to fly from the target into that range as well. The warning "

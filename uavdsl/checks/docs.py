@@ -6,12 +6,32 @@ the committed file differs from what this prints.
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Mapping
 
 from uavdsl.checks.catalogue import catalogue, default_severity
 from uavdsl.diagnostics import Rule
 
-__all__ = ["render_docs", "main"]
+__all__ = ["FAMILIES", "render_docs", "main"]
+
+FAMILIES: tuple[tuple[str, str, str, str], ...] = (
+    (
+        "uavdsl.world.codes",
+        "PLAN_RULES",
+        "Plan problems (`uavdsl check`)",
+        "`uavdsl check FILE PLAN` reports what is wrong with a plan document as "
+        "problems with these codes (text: `CODE name: message`; `--format json`: `code`, "
+        "`name`, `message`, `uav`, `step`). `P1xx` are structural: the plan cannot be "
+        "flown in the mission; `P2xx` are semantic, checked only for a plan without "
+        "`P1xx` problems: its metrics are wrong or it does not reach the goal. Every "
+        "problem makes `check` exit 1. The examples describe plans for this mission, "
+        "one field per line (`u1: A -> B` is u1's path from step 0; a field not "
+        "given is the good plan's):\n\n```\n{example}```\n",
+    ),
+)
+"""Code families outside the diagnostic catalogue, each documented in a section of its own:
+(module, attribute holding its rules, heading, introduction). Loaded by name, like the
+catalogue's stage modules, since they belong to later stages."""
 
 _INTRO = """\
 # Diagnostics
@@ -26,7 +46,9 @@ probably not what was meant.
 
 Code ranges: `E0xx` reading and syntax, `E1xx` names, `E2xx` the structure of
 a mission, `E3xx` numbers and objectives, `E4xx` places, `E5xx` events, `E6xx`
-limits, `E9xx` inputs of `uavdsl render` other than the mission, `W1xx` lint.
+limits, `E9xx` inputs of `uavdsl render`, `uavdsl simulate` and `uavdsl check`
+other than the mission, `W1xx` lint; `P1xx` and `P2xx` are the problems that
+`uavdsl check` finds in a plan ([below](#plan-problems-uavdsl-check)).
 
 ## Commands and exit codes
 
@@ -62,7 +84,7 @@ limits, `E9xx` inputs of `uavdsl render` other than the mission, `W1xx` lint.
 - `sarif`: a SARIF 2.1.0 log with one run; `tool.driver.rules` lists every
   code below, and each result's `ruleIndex` points into it.
 
-## Decisions where the spec is silent
+## Design decisions
 
 - **Order and repeats.** Diagnostics are sorted by file, line, column, code and
   message; an identical diagnostic reached twice (a fragment included by two
@@ -87,7 +109,7 @@ limits, `E9xx` inputs of `uavdsl render` other than the mission, `W1xx` lint.
   (E502, an error: the timeline contradicts itself); events that merely change
   nothing are warning W106.
 - **Lint and strategies.** W104 reasons about the real, network-aware world
-  (spec section 3), in which every plan is executed; a plan made under the
+  (`docs/world-model.md`), in which every plan is executed; a plan made under the
   `optimistic` strategy may predict success where W104 warns, and it would
   fail in execution.
 - **Spans.** Diagnostics about an object point at its name in its
@@ -104,9 +126,10 @@ def _example(title: str, body: str) -> str:
 
 
 def _section(rule: Rule) -> str:
+    kind = "problem" if rule.code.startswith("P") else default_severity(rule.code).value
     parts = [
         f"### {rule.code} {rule.name}\n",
-        f"*{default_severity(rule.code).value}* — {rule.summary}\n",
+        f"*{kind}* — {rule.summary}\n",
     ]
     if rule.explanation:
         parts.append(rule.explanation + "\n")
@@ -115,14 +138,29 @@ def _section(rule: Rule) -> str:
     return "\n".join(parts)
 
 
+def _family_rules(module: str, attribute: str) -> tuple[Rule, ...]:
+    return tuple(getattr(importlib.import_module(module), attribute))
+
+
 def render_docs(rules: Mapping[str, Rule] | None = None) -> str:
-    """The whole ``docs/diagnostics.md`` text for ``rules`` (default: the catalogue)."""
+    """The whole ``docs/diagnostics.md`` text for ``rules`` (default: the catalogue),
+    followed by every code family of :data:`FAMILIES`."""
     rules = catalogue() if rules is None else rules
+    families = [
+        (heading, intro, module, _family_rules(module, attr))
+        for module, attr, heading, intro in FAMILIES
+    ]
+    everything = [*rules.values(), *(r for *_, rs in families for r in rs)]
     index = "".join(
-        f"- [{r.code} {r.name}](#{r.code.lower()}-{r.name}): {r.summary}\n" for r in rules.values()
+        f"- [{r.code} {r.name}](#{r.code.lower()}-{r.name}): {r.summary}\n" for r in everything
     )
     body = "\n".join(_section(r) for r in rules.values())
-    return f"{_INTRO}{index}\n## Codes\n\n{body}"
+    text = f"{_INTRO}{index}\n## Codes\n\n{body}"
+    for heading, intro, module, family in families:
+        example = getattr(importlib.import_module(module), "EXAMPLE_MISSION", "")
+        sections = "\n".join(_section(r) for r in family)
+        text += f"\n## {heading}\n\n{intro.format(example=example)}\n{sections}"
+    return text
 
 
 def main() -> None:

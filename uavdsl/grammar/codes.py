@@ -34,7 +34,7 @@ RULES: tuple[Rule, ...] = (
         "The file is not valid UTF-8 text.",
         bad="mission caf\\xe9   # the file was saved as Latin-1: byte 0xe9",
         good="mission cafe",
-        explanation="Mission files are UTF-8 (spec section 1). The diagnostic points at the "
+        explanation="Mission files are UTF-8 (docs/language.md). The diagnostic points at the "
         "line and column of the first byte that is not part of a UTF-8 character. "
         "A UTF-8 byte order mark at the start of the file is accepted.",
     ),
@@ -134,7 +134,7 @@ RULES: tuple[Rule, ...] = (
         "A keyword is used where a name is expected.",
         bad=_with("relay relay at (0, 6)"),
         good=_with("relay relay_1 at (0, 6)"),
-        explanation="Keywords are not names (spec section 1); `docs/language.md` lists them.",
+        explanation="Keywords are not names; `docs/language.md` lists them.",
     ),
     Rule(
         "E016",
