@@ -97,3 +97,26 @@ def test_every_code_the_package_can_report_is_in_the_diagnostics_doc() -> None:
         used.update(re.findall(r"[\"']([EWP]\d{3})[\"']", path.read_text(encoding="utf-8")))
     assert used, "the package reports coded problems"
     assert sorted(used - documented) == []
+
+
+OUTSIDE = re.compile(r"spec section|specification|shared/spec|the spec\b|spec's", re.I)
+
+
+def _commands() -> list[list[str]]:
+    import typer.main
+
+    group = typer.main.get_command(app)
+    return [[], *([name] for name in group.commands)]  # type: ignore[attr-defined]
+
+
+def test_the_docs_never_point_outside_the_repository() -> None:
+    for path in [ROOT / "README.md", *(ROOT / "docs").glob("*.md")]:
+        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            assert not OUTSIDE.search(line), f"{path.name}:{n}: {line}"
+
+
+def test_the_cli_help_never_points_outside_the_repository() -> None:
+    for command in _commands():
+        result = CliRunner().invoke(app, [*command, "--help"], terminal_width=200)
+        assert result.exit_code == 0, result.output
+        assert not OUTSIDE.search(result.output), (command, result.output)
