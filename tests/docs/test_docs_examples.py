@@ -120,3 +120,31 @@ def test_the_cli_help_never_points_outside_the_repository() -> None:
         result = CliRunner().invoke(app, [*command, "--help"], terminal_width=200)
         assert result.exit_code == 0, result.output
         assert not OUTSIDE.search(result.output), (command, result.output)
+
+
+def _readme_rows() -> dict[str, str]:
+    """The README's command table: command name -> its row."""
+    rows = {}
+    for line in README.splitlines():
+        if m := re.match(r"\| `uavdsl (\w+)", line):
+            rows[m.group(1)] = line
+    return rows
+
+
+def test_the_readme_command_table_lists_every_command_and_option() -> None:
+    """Derived from the Typer app, so a command or option added later must be added there."""
+    import typer.main
+
+    group = typer.main.get_command(app)
+    rows = _readme_rows()
+    missing = []
+    for name, command in sorted(group.commands.items()):  # type: ignore[attr-defined]
+        if name not in rows:
+            missing.append(f"command {name}")
+            continue
+        for param in command.params:
+            for opt in param.opts:
+                listed = re.search(rf"(?<![\w-]){re.escape(opt)}(?![\w-])", rows[name])
+                if opt.startswith("--") and opt != "--help" and not listed:
+                    missing.append(f"{name} {opt}")
+    assert missing == [], "add to the README's command table: " + ", ".join(missing)
