@@ -9,6 +9,8 @@ stage's plain data::
     solve    (ASP -> Plan)          uavdsl.solve
     world    (plain-Python model)   uavdsl.world
     runtime  (agents, simulator)    uavdsl.runtime
+    render   (maps, replays)        uavdsl.render
+    api      (Python facade)        uavdsl.api     (docs/api.md)
     cli      (Typer front end)      uavdsl.cli
 
 The core never imports :mod:`uavdsl.cli`.
