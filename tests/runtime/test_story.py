@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from tests.render.conftest import paper_mission
 from tests.render.tracebuilder import build_trace
 from uavdsl.runtime.story import StoryLine, name_list, noticed_text, story
@@ -81,3 +83,40 @@ def test_the_explanation_is_told_in_canonical_order_and_the_event_at_its_step():
 def test_a_new_plan_keeps_its_full_path_for_verbose_output():
     (replan,) = [line for line in _paper_story() if line.kind == "replanned"]
     assert replan.details == ("r5 -> (9, 9) -> r3",)
+
+
+@dataclass(frozen=True)
+class _Call:
+    function: str
+    step: int
+    status: str
+
+
+def _story_with(note: str | None = None, calls=None) -> list[tuple[str, str]]:
+    m = paper_mission()
+    path = [(0, 0), (3, 3), (6, 6)]
+    agents = {1: {"u1": {"note": note, "replanned": True, "plan": [[3, 3], [0, 0]]}}}
+    lines = build_trace(m, {"u1": path, "u2": path}, steps=2, agents=agents if note else None)
+    told = story(m, lines[0]["plan"], lines[1:-1], calls)
+    return [(line.kind, line.text) for line in told]
+
+
+def test_a_lost_link_is_told_at_its_step_without_the_path_home_as_a_plan():
+    told = _story_with("no plan found; lost link: returns to the base")
+    assert ("lost-link", "u1 finds no plan: it lost its link, returning to hb") in told
+    assert not [t for k, t in told if k == "replanned"]
+    told = _story_with("its radio is down; lost link: holds where it is")
+    assert ("lost-link", "u1 has no radio: it lost its link, holding where it is") in told
+
+
+def test_a_call_stopped_by_its_budget_or_the_wall_clock_is_told_at_its_step():
+    calls = {"u1": [_Call("compute_plan", 1, "budget-model"), _Call("explain", 2, "timeout")]}
+    told = _story_with(calls=calls)
+    assert (
+        "stopped",
+        "u1's replanning stopped at its budget, with the best answer found so far",
+    ) in told
+    assert (
+        "stopped",
+        "u1's explanation stopped at its wall-clock limit (not reproducible)",
+    ) in told

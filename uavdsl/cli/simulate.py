@@ -71,6 +71,15 @@ def _outcome(report: SimulationReport) -> str:
     return f"mission FAILED: at step {report.steps[-1].step} the base lacks {', '.join(missing)}"
 
 
+def _outcome_line(report: SimulationReport) -> str:
+    """The outcome, marked when a wall-clock limit stopped a reasoning call (the run then
+    depends on the machine's speed: ``SimulationReport.reproducible``, where it exists)."""
+    line = _outcome(report)
+    if getattr(report, "reproducible", True) is False:
+        line += "; NOT REPRODUCIBLE: a reasoning call hit its wall-clock limit"
+    return line
+
+
 def _calls_at(report: SimulationReport, first: int, last: int) -> list[str]:
     """``-v``: every reasoning call of every agent in steps ``first``-``last``."""
     lines = []
@@ -128,7 +137,7 @@ def format_report_text(
     call's statistics.
     """
     if quiet:
-        return _outcome(report)
+        return _outcome_line(report)
     mission = report.mission
     mode = "replanning agents" if report.replan else "blind execution (--no-replan)"
     predicted = report.predicted
@@ -141,7 +150,7 @@ def format_report_text(
     lines = [f"{head}, {mode}, seed {report.seed}"]
     lines.extend(_story_text(report, verbose))
     lines.append("")
-    lines.append(_outcome(report))
+    lines.append(_outcome_line(report))
     if verbose:
         for u, a in report.agents.items():
             if report.replan:
@@ -211,7 +220,7 @@ def simulate_command(
         bool, typer.Option("--quiet", "-q", help="Print the outcome only (text format).")
     ] = False,
 ) -> None:
-    """Simulate a mission: agents observe, explain surprises and replan (spec section 6)."""
+    """Simulate a mission: agents observe, explain surprises and replan (docs/agents.md)."""
     try:
         mission = load_mission(mission_file)
         if plan_file is not None:

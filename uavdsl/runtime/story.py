@@ -51,7 +51,7 @@ class StoryLine:
     quiet steps, else equal to ``step``); ``who`` is a UAV's name or ``"world"``;
     ``kind`` says what the line tells (``quiet``, ``step``, ``event``, ``refused``,
     ``take``, ``handover``, ``delivery``, ``noticed``, ``replanned``, ``note``,
-    ``stopped``, ``done``); ``text`` is the sentence. ``details`` are what ``-v``
+    ``stopped``, ``lost-link``, ``done``); ``text`` is the sentence. ``details`` are what ``-v``
     adds: the raw observations ``obs(...)`` of a ``noticed`` line, the full path of
     a ``replanned`` line.
     """
@@ -351,22 +351,42 @@ class _Planner:
 # -- notes ---------------------------------------------------------------------------------------
 
 
-def _note_lines(uav: str, note: str, step: int) -> list[StoryLine]:
+def _note_lines(mission: Mission, uav: str, note: str, step: int) -> list[StoryLine]:
+    """An agent's note in words; the parts of a note are separated by ``; ``."""
     out = []
-    for part in note.split("; "):
+    parts = note.split("; ")
+    i = 0
+    while i < len(parts):
+        part = parts[i]
+        following = parts[i + 1] if i + 1 < len(parts) else ""
         if part.startswith("goal achieved as far as it knows"):
-            out.append(
-                StoryLine(
-                    step, "done", uav, f"{uav} is done: the goal is achieved, as far as it knows"
-                )
-            )
+            text = f"{uav} is done: the goal is achieved, as far as it knows"
+            out.append(StoryLine(step, "done", uav, text))
         elif part == "no plan found: flying towards the base":
-            out.append(
-                StoryLine(step, "note", uav, f"{uav} finds no plan: it flies towards the base")
-            )
+            out.append(StoryLine(step, "lost-link", uav, f"{uav} finds no plan: it flies home"))
+        elif part in ("no plan found", "its radio is down") and following.startswith("lost link"):
+            why = "finds no plan" if part == "no plan found" else "has no radio"
+            what = _lost_link(mission, following)
+            out.append(StoryLine(step, "lost-link", uav, f"{uav} {why}: it lost its link, {what}"))
+            i += 1
+        elif part.startswith("lost link"):
+            text = f"{uav} lost its link: {_lost_link(mission, part)}"
+            out.append(StoryLine(step, "lost-link", uav, text))
+        elif part == "its radio works again":
+            out.append(StoryLine(step, "note", uav, f"{uav}'s radio works again"))
         else:
             out.append(StoryLine(step, "note", uav, f"{uav}: {part}"))
+        i += 1
     return out
+
+
+def _lost_link(mission: Mission, part: str) -> str:
+    """``lost link: returns to the base`` -> ``returning to hb``."""
+    if "hold" in part:
+        return "holding where it is"
+    if "return" in part:
+        return f"returning to {mission.base}"
+    return part.removeprefix("lost link: ")
 
 
 def calls_text(calls: Sequence[_Call]) -> str:
@@ -612,8 +632,8 @@ def story(
                 hyps = _hypotheses(explanation)
                 said = ", ".join(hyps) if hyps else "nothing"
                 lines.append(StoryLine(step, "explanation", u, f"{u} explains it by {said}"))
-            notes = _note_lines(u, a["note"], step) if a.get("note") else []
-            fallback = any(n.text.endswith("flies towards the base") for n in notes)
+            notes = _note_lines(mission, u, a["note"], step) if a.get("note") else []
+            fallback = any(n.kind == "lost-link" for n in notes)
             if a.get("replanned") and not fallback:
                 path = [tuple(p) for p in a.get("plan") or []]
                 words = planner.describe(u, step, path, beliefs.get(u)) if path else "no moves"
