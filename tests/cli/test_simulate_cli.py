@@ -93,13 +93,16 @@ def test_a_malformed_plan_exits_2(tmp_path):
 
 @pytest.fixture(scope="module")
 def relay_failure_story() -> str:
-    r = runner.invoke(app, ["simulate", str(MISSIONS / "relay_failure.mission")])
+    # A generous wall-clock limit, so that a busy machine cannot stop a reasoning call
+    # (which the story would rightly tell, in one more line).
+    mission = str(MISSIONS / "relay_failure.mission")
+    r = runner.invoke(app, ["simulate", mission, "--time-limit", "30"])
     assert r.exit_code == 0, r.output
     return r.output
 
 
 def test_the_paper_s_story_fits_on_one_screen(relay_failure_story):
-    assert len(relay_failure_story.splitlines()) <= 40
+    assert len(relay_failure_story.splitlines()) <= 40, relay_failure_story
     assert max(len(line) for line in relay_failure_story.splitlines()) <= 120
     assert "obs(" not in relay_failure_story
     assert re.search(r"^steps 0-\d+: ", relay_failure_story, re.M)  # quiet steps folded
