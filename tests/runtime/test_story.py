@@ -106,7 +106,7 @@ def test_a_lost_link_is_told_at_its_step_without_the_path_home_as_a_plan():
     assert ("lost-link", "u1 finds no plan: it lost its link, returning to hb") in told
     assert not [t for k, t in told if k == "replanned"]
     told = _story_with("its radio is down; lost link: holds where it is")
-    assert ("lost-link", "u1 has no radio: it lost its link, holding where it is") in told
+    assert ("lost-link", "u1's radio is down: it lost its link, holding where it is") in told
 
 
 def test_a_call_stopped_by_its_budget_or_the_wall_clock_is_told_at_its_step():
@@ -120,3 +120,19 @@ def test_a_call_stopped_by_its_budget_or_the_wall_clock_is_told_at_its_step():
         "stopped",
         "u1's explanation stopped at its wall-clock limit (not reproducible)",
     ) in told
+
+
+def test_a_uav_s_radio_coming_back_is_one_line():
+    told = _story_with("its radio works again; replanning")
+    assert ("note", "u1's radio works again: it replans") in told
+
+
+def test_a_failing_uav_is_its_radio():
+    from uavdsl.runtime.story import _event_text
+
+    m = paper_mission()
+    assert _event_text(m, {"kind": "fail", "subjects": ["u1"]}) == "u1's radio fails"
+    assert (
+        _event_text(m, {"kind": "fail", "subjects": ["u2", "u1"]}) == "the radios of u1 and u2 fail"
+    )
+    assert _event_text(m, {"kind": "repair", "subjects": ["r5"]}) == "relay r5 is repaired"

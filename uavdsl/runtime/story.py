@@ -365,15 +365,19 @@ def _note_lines(mission: Mission, uav: str, note: str, step: int) -> list[StoryL
         elif part == "no plan found: flying towards the base":
             out.append(StoryLine(step, "lost-link", uav, f"{uav} finds no plan: it flies home"))
         elif part in ("no plan found", "its radio is down") and following.startswith("lost link"):
-            why = "finds no plan" if part == "no plan found" else "has no radio"
+            why = f"{uav} finds no plan" if part == "no plan found" else f"{uav}'s radio is down"
             what = _lost_link(mission, following)
-            out.append(StoryLine(step, "lost-link", uav, f"{uav} {why}: it lost its link, {what}"))
+            out.append(StoryLine(step, "lost-link", uav, f"{why}: it lost its link, {what}"))
             i += 1
         elif part.startswith("lost link"):
             text = f"{uav} lost its link: {_lost_link(mission, part)}"
             out.append(StoryLine(step, "lost-link", uav, text))
         elif part == "its radio works again":
-            out.append(StoryLine(step, "note", uav, f"{uav}'s radio works again"))
+            again = f"{uav}'s radio works again"
+            if following == "replanning":
+                again += ": it replans"
+                i += 1
+            out.append(StoryLine(step, "note", uav, again))
         else:
             out.append(StoryLine(step, "note", uav, f"{uav}: {part}"))
         i += 1
@@ -432,6 +436,9 @@ def _event_text(mission: Mission, ev: Mapping[str, Any]) -> str:
     many = len(subjects) > 1
     if subjects and all(n in mission.relays for n in subjects):
         who = f"{'relays' if many else 'relay'} {who}"
+    radios = kind in ("fail", "repair") and subjects and all(n in mission.uavs for n in subjects)
+    if radios:  # a UAV's radio fails; the UAV flies on
+        who = f"the radios of {who}" if many else f"{who}'s radio"
     if kind == "fail":
         return f"{who} {'fail' if many else 'fails'}"
     if kind == "repair":
