@@ -11,7 +11,6 @@ parser recovers at the next statement), raised together as
 
 from __future__ import annotations
 
-import re
 import threading
 
 from lark import Token, UnexpectedCharacters, UnexpectedInput
@@ -39,9 +38,9 @@ def parse(text: str, path: str) -> ast.MissionFile:
     Safe to call from several threads (parses are serialised).
 
     After a syntax error the parser recovers at the next statement: the
-    statement with the error is set aside (blanked, so every position stays
-    where it is) and the rest of the file is parsed again, so that one run
-    reports every syntax error, up to :data:`MAX_SYNTAX_ERRORS`.
+    statement with the error is set aside and the rest of the file is parsed
+    on from the next line (lines keep their numbers), so that one run reports
+    every syntax error, up to :data:`MAX_SYNTAX_ERRORS`.
 
     Raises
     ------
@@ -65,11 +64,15 @@ def parse(text: str, path: str) -> ast.MissionFile:
             )
         else:
             diagnostics.append(syntax_diagnostic(error, current, path))
-        start, end = statement_bounds(current, offset)
+        _, end = statement_bounds(current, offset)
         if end <= done_to or len(diagnostics) >= MAX_SYNTAX_ERRORS or end >= len(current):
             raise MissionError(diagnostics)
-        current = current[:start] + _blank(current[start:end]) + current[end:]
-        done_to = end
+        # Read on after the broken statement. Everything before it has been read (and
+        # only diagnostics are wanted now), so it becomes its line breaks only: lines
+        # keep their numbers, and the next parse does not read it again.
+        kept = current.count("\n", 0, end)
+        current = "\n" * kept + current[end:]
+        done_to = kept
     if diagnostics:
         raise MissionError(diagnostics)
     return ast.MissionFile(path, _attach_description(statements, path))
@@ -90,11 +93,6 @@ def _parse_once(text: str, path: str) -> list | tuple[TokenProblem | UnexpectedI
             token = getattr(error, "token", None)
             at_end = token is None or token.type == "$END"
             return error, len(text) if at_end else token.start_pos
-
-
-def _blank(text: str) -> str:
-    """The same text with every character but the line breaks replaced by spaces."""
-    return re.sub(r"[^\r\n]", " ", text)
 
 
 def token_span(path: str, token: Token) -> Span:
