@@ -148,3 +148,11 @@ def test_the_readme_command_table_lists_every_command_and_option() -> None:
                 if opt.startswith("--") and opt != "--help" and not listed:
                     missing.append(f"{name} {opt}")
     assert missing == [], "add to the README's command table: " + ", ".join(missing)
+
+
+def test_the_quick_start_says_when_the_paper_s_relays_fail() -> None:
+    mission = (ROOT / "missions" / "relay_failure.mission").read_text(encoding="utf-8")
+    (step,) = re.findall(r"^at step (\d+): fail", mission, re.M)
+    quick_start = README.split("## Quick start", 1)[1].split("\n## ", 1)[0]
+    assert f"failing at step {step}" in quick_start
+    assert "'.[png]'" in quick_start

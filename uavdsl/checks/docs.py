@@ -89,6 +89,9 @@ other than the mission, `W1xx` lint; `P1xx` and `P2xx` are the problems that
 - **Order and repeats.** Diagnostics are sorted by file, line, column, code and
   message; an identical diagnostic reached twice (a fragment included by two
   checked files) is listed once.
+- **Every syntax error at once.** After a syntax error the parser recovers
+  at the next statement (the next line that does not continue the broken
+  one), so one run reports every broken statement of a file, up to 20.
 - **No cascades.** When reading or parsing fails (any `E0xx` error), the
   semantic checks are skipped: they would only report consequences of the
   missing statements. A place given as a coordinate is checked against the
