@@ -59,7 +59,9 @@ other than the mission, `W1xx` lint; `P1xx` and `P2xx` are the problems that
   of its includer, not on its own (so a shared fragment without a `mission`
   line does not fail with E201).
 - `--format text|json|github|sarif` chooses the output; the text format ends
-  with a summary line on stderr (`2 errors, 1 warning in 3 files`).
+  with a summary line on stderr: `2 errors, 1 warning in 3 files` for `lint`,
+  and for `validate`, which does not look for warnings,
+  ``2 errors in 3 files (run `uavdsl lint` for warnings)``.
 - Exit codes: `0` nothing found (for `lint`, warnings do not count unless
   `--strict` is given); `1` problems found; `2` the tool could not run (a path
   that does not exist, cannot be read or is not a file or directory, a
