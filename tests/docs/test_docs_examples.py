@@ -73,3 +73,86 @@ def test_the_language_tour_is_a_valid_mission(tmp_path: Path) -> None:
         path.write_text(text, encoding="utf-8")
         result = CliRunner().invoke(app, ["validate", str(path)])
         assert result.exit_code == 0, result.output
+
+
+def test_the_language_tour_is_not_named_like_a_bundled_mission() -> None:
+    reference = (ROOT / "docs" / "language.md").read_text(encoding="utf-8")
+    tour = next(b for b in FENCE.findall(reference) if b.startswith("mission "))
+    name = tour.split()[1]
+    bundled = {p.stem for p in (ROOT / "missions").rglob("*.mission")}
+    declared = {
+        m.group(1)
+        for p in (ROOT / "missions").rglob("*.mission")
+        if (m := re.search(r"^mission (\w+)", p.read_text(encoding="utf-8"), re.M))
+    }
+    assert name not in bundled | declared
+
+
+def test_every_code_the_package_can_report_is_in_the_diagnostics_doc() -> None:
+    """Any `E`/`W`/`P` code written in the package's source has its section (all families)."""
+    doc = (ROOT / "docs" / "diagnostics.md").read_text(encoding="utf-8")
+    documented = set(re.findall(r"^### ([EWP]\d{3}) ", doc, re.M))
+    used: set[str] = set()
+    for path in (ROOT / "uavdsl").rglob("*.py"):
+        used.update(re.findall(r"[\"']([EWP]\d{3})[\"']", path.read_text(encoding="utf-8")))
+    assert used, "the package reports coded problems"
+    assert sorted(used - documented) == []
+
+
+OUTSIDE = re.compile(r"spec section|specification|shared/spec|the spec\b|spec's", re.I)
+
+
+def _commands() -> list[list[str]]:
+    import typer.main
+
+    group = typer.main.get_command(app)
+    return [[], *([name] for name in group.commands)]  # type: ignore[attr-defined]
+
+
+def test_the_docs_never_point_outside_the_repository() -> None:
+    for path in [ROOT / "README.md", *(ROOT / "docs").glob("*.md")]:
+        for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+            assert not OUTSIDE.search(line), f"{path.name}:{n}: {line}"
+
+
+def test_the_cli_help_never_points_outside_the_repository() -> None:
+    for command in _commands():
+        result = CliRunner().invoke(app, [*command, "--help"], terminal_width=200)
+        assert result.exit_code == 0, result.output
+        assert not OUTSIDE.search(result.output), (command, result.output)
+
+
+def _readme_rows() -> dict[str, str]:
+    """The README's command table: command name -> its row."""
+    rows = {}
+    for line in README.splitlines():
+        if m := re.match(r"\| `uavdsl (\w+)", line):
+            rows[m.group(1)] = line
+    return rows
+
+
+def test_the_readme_command_table_lists_every_command_and_option() -> None:
+    """Derived from the Typer app, so a command or option added later must be added there."""
+    import typer.main
+
+    group = typer.main.get_command(app)
+    rows = _readme_rows()
+    missing = []
+    for name, command in sorted(group.commands.items()):  # type: ignore[attr-defined]
+        if name not in rows:
+            missing.append(f"command {name}")
+            continue
+        for param in command.params:
+            for opt in param.opts:
+                listed = re.search(rf"(?<![\w-]){re.escape(opt)}(?![\w-])", rows[name])
+                if opt.startswith("--") and opt != "--help" and not listed:
+                    missing.append(f"{name} {opt}")
+    assert missing == [], "add to the README's command table: " + ", ".join(missing)
+
+
+def test_the_quick_start_says_when_the_paper_s_relays_fail() -> None:
+    mission = (ROOT / "missions" / "relay_failure.mission").read_text(encoding="utf-8")
+    (step,) = re.findall(r"^at step (\d+): fail", mission, re.M)
+    quick_start = README.split("## Quick start", 1)[1].split("\n## ", 1)[0]
+    assert f"failing at step {step}" in quick_start
+    assert "'.[png]'" in quick_start
