@@ -19,7 +19,15 @@ from typing import Literal
 
 from uavdsl.diagnostics import Span
 
-__all__ = ["Point", "Event", "Mission", "neighbour_map", "pairs_within", "squared_distance"]
+__all__ = [
+    "Point",
+    "Event",
+    "GeoReference",
+    "Mission",
+    "neighbour_map",
+    "pairs_within",
+    "squared_distance",
+]
 
 Point = tuple[int, int]
 
@@ -95,6 +103,28 @@ def neighbour_map(
 
 
 @dataclass(frozen=True)
+class GeoReference:
+    """Where the grid is on Earth and how fast it is flown (spec section 9).
+
+    Grid point (0, 0) is at WGS84 ``latitude``, ``longitude`` (degrees); x grows
+    east and y grows north, ``cell`` metres per grid unit. UAVs fly at
+    ``altitude`` metres above the base, and one step lasts ``step_duration``
+    seconds. ``span`` is the ``origin`` statement.
+    """
+
+    latitude: float
+    longitude: float
+    cell: float
+    altitude: float = 50.0
+    step_duration: float = 10.0
+    span: Span | None = field(default=None, compare=False)
+
+    def metres(self, p: Point) -> tuple[float, float]:
+        """East and north of the origin, in metres, of a grid point."""
+        return (p[0] * self.cell, p[1] * self.cell)
+
+
+@dataclass(frozen=True)
 class Mission:
     """A mission after resolution and checks; see the module docstring.
 
@@ -125,6 +155,8 @@ class Mission:
     description: str | None = None
     spans: Mapping[str, Span] = field(default_factory=dict, compare=False)
     """Where each name was declared, for diagnostics of later stages."""
+    geo: GeoReference | None = None
+    """The grid's place on Earth (``origin`` and friends); None without ``origin``."""
 
     @property
     def radio_nodes(self) -> tuple[str, ...]:

@@ -29,6 +29,8 @@ def dump_node(value: object) -> str:
         return f"{value.value}@{span_text(value.span)}"
     if isinstance(value, ast.Number):
         return f"{value.value}@{span_text(value.span)}"
+    if isinstance(value, ast.Real):
+        return f"{value.text}@{span_text(value.span)}"
     if isinstance(value, ast.Coord):
         return f"({dump_node(value.x)}, {dump_node(value.y)})@{span_text(value.span)}"
     if isinstance(value, tuple):

@@ -85,6 +85,18 @@ EDGE_CASES = (
     "at step 1: divert u to (0, 0) (1, 1)",
     "at step 1 fail a",
     "\ufeffmission m",
+    "origin 47.397742, -8.5",
+    "origin 47 .39, 8",
+    "origin 47., 8",
+    "origin .5, 8",
+    "origin -0.5,\n 1.25",
+    "horizon 4.5",
+    "base b at (1.5, 2)",
+    "cell 25m",
+    "cell 25 m m",
+    "step duration 2.5 s",
+    "waypoints from (0, 0) to (3, 3) step 3.0",
+    "origin 1." + "0" * (limits.MAX_INT_DIGITS + 1) + ", 2",
 )
 
 
@@ -159,7 +171,7 @@ def test_no_two_terminals_start_the_same_text() -> None:
         for t in parser.terminals
         if t.pattern.type == "re" or not re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", t.pattern.value)
     }
-    alphabet = 'a_09-(),:"#\n\r\t \f\\'
+    alphabet = 'a_09-(),:"#\n\r\t \f\\.'
     texts = [a + b for a in alphabet for b in alphabet]
     for text in texts:
         matching = sorted(name for name, regex in patterns.items() if regex.match(text))
@@ -167,7 +179,15 @@ def test_no_two_terminals_start_the_same_text() -> None:
 
 
 _SETTINGS = settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-_PIECES = list('()#,:-"\n\r\t \\=;é0123456789x') + ["--", "at", "step", "relay", "9" * 25]
+_PIECES = list('()#,:-"\n\r\t \\=;é0123456789x.') + [
+    "--",
+    "at",
+    "step",
+    "relay",
+    "9" * 25,
+    ".5",
+    "origin 1.5, 2",
+]
 
 
 @st.composite

@@ -102,7 +102,8 @@ RULES: tuple[Rule, ...] = (
         _m(*_BASIC, "horizon 20", "horizon 30"),
         _m(*_BASIC, "horizon 30"),
         "`mission`, each `... range`, `horizon` and `optimize` may appear at most once in "
-        "a mission, included files counted. The diagnostic points at the repetition and "
+        "a mission, included files counted (and so may `origin`, `cell`, `altitude` and "
+        "`step duration`). The diagnostic points at the repetition and "
         "carries a note at the first occurrence.",
     ),
     Rule(
@@ -254,5 +255,102 @@ RULES: tuple[Rule, ...] = (
         "event about a UAV after it was lost (other than `repair`, which is E502), a "
         "`block` of a pair already blocked, and a `block` of two locations that are not a "
         "neighbour pair.",
+    ),
+)
+
+_GEO = ("origin 47.397742, 8.545594", "cell 25 m")
+"""A geo-reference that the geo examples below build on (spec section 9)."""
+
+RULES += (
+    # -- geo-reference (spec section 9): E801-E805, W801-W803 --------------------------
+    Rule(
+        "E801",
+        "bad-latitude",
+        "The latitude of `origin` is outside -90..90 degrees.",
+        _m(*_BASIC, "origin 147.397742, 8.545594", "cell 25 m"),
+        _m(*_BASIC, *_GEO),
+        "`origin LAT, LON` takes WGS84 decimal degrees, latitude first (north positive). "
+        "When the two numbers look swapped, the help line shows them the other way round.",
+    ),
+    Rule(
+        "E802",
+        "bad-longitude",
+        "The longitude of `origin` is outside -180..180 degrees.",
+        _m(*_BASIC, "origin 47.397742, 208.545594", "cell 25 m"),
+        _m(*_BASIC, *_GEO),
+        "Longitudes are east positive, from -180 to 180 degrees inclusive.",
+    ),
+    Rule(
+        "E803",
+        "bad-measure",
+        "A cell size, altitude or step duration is zero, negative or beyond its limit.",
+        _m(*_BASIC, "origin 47.397742, 8.545594", "cell 0 m"),
+        _m(*_BASIC, *_GEO),
+        "`cell` must be greater than 0 m and at most 100 000 m, `altitude` greater than "
+        "0 m and at most 10 000 m (above the base), `step duration` greater than 0 s and "
+        "at most 86 400 s. Decimals are allowed (`cell 12.5 m`).",
+    ),
+    Rule(
+        "E804",
+        "bad-unit",
+        "A cell size, altitude or step duration has no unit, or the wrong one.",
+        _m(*_BASIC, "origin 47.397742, 8.545594", "cell 25"),
+        _m(*_BASIC, *_GEO),
+        "`cell` and `altitude` are in metres (`m`), `step duration` in seconds (`s`). The "
+        "help line shows the statement written right; for a unit it knows (`km`, `ft`, "
+        "`min`, ...) it converts the number, so `cell 0.5 km` gets `cell 500 m`.",
+    ),
+    Rule(
+        "E805",
+        "origin-without-cell",
+        "The mission has an `origin` but no `cell`.",
+        _m(*_BASIC, "origin 47.397742, 8.545594"),
+        _m(*_BASIC, *_GEO),
+        "Without the size of a grid unit there is no way to place the grid's points on "
+        "Earth, so `cell N m` is required with `origin` (spec section 9).",
+    ),
+    Rule(
+        "W801",
+        "step-too-short",
+        "One step is too short for a multirotor to make the mission's longest move.",
+        _m(*_BASIC, *_GEO[:1], "cell 100 m", "step duration 10 s"),
+        _m(*_BASIC, *_GEO[:1], "cell 100 m", "step duration 20 s"),
+        "The longest neighbour move (the move range, or a longer `link`) times the cell "
+        "size, divided by the step duration, is the speed a UAV needs to keep the plan's "
+        "timing. Above 20 m/s (a brisk cruise for a survey multirotor) the plan is probably "
+        "not flyable as timed; the help line names a step duration that brings it to 20 m/s.",
+    ),
+    Rule(
+        "W802",
+        "geo-without-origin",
+        "`cell`, `altitude` or `step duration` is given without `origin`.",
+        _m(*_BASIC, "cell 25 m"),
+        _m(*_BASIC, *_GEO),
+        "These statements only matter for a mission placed on Earth (export, metres on the "
+        "map); without `origin` they are ignored.",
+    ),
+    Rule(
+        "W803",
+        "beyond-accurate-radius",
+        "A location is more than 20 km from the origin, where coordinates lose accuracy.",
+        _m(
+            *_BASIC,
+            *_GEO[:1],
+            "cell 2000 m",
+            "step duration 300 s",
+            "target t2 at (12, 0)",
+            "waypoints from (0, 0) to (12, 0) step 3",
+        ),
+        _m(
+            *_BASIC,
+            *_GEO[:1],
+            "cell 1000 m",
+            "step duration 150 s",
+            "target t2 at (12, 0)",
+            "waypoints from (0, 0) to (12, 0) step 3",
+        ),
+        "Grid points are converted to latitude and longitude on a local tangent plane of the "
+        "WGS84 ellipsoid, accurate to 0.1 m within 20 km of the origin (docs/export.md). "
+        "Farther out the error grows with the cube of the distance.",
     ),
 )

@@ -27,6 +27,8 @@ probably not what was meant.
 Code ranges: `E0xx` reading and syntax, `E1xx` names, `E2xx` the structure of
 a mission, `E3xx` numbers and objectives, `E4xx` places, `E5xx` events, `E6xx`
 limits, `E9xx` inputs of `uavdsl render` other than the mission, `W1xx` lint.
+`E8xx` and `W8xx` are the geo-reference statements (`origin`, `cell`,
+`altitude`, `step duration`) and their lint warnings.
 
 ## Commands and exit codes
 

@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Protocol
 
 from uavdsl import limits
 from uavdsl.checks.events import event_issues
+from uavdsl.checks.geo import geo_reference
 from uavdsl.diagnostics import Diagnostic, Span
 from uavdsl.grammar.ast import (
     OBJECTIVES,
@@ -210,6 +211,8 @@ class _Checker:
         links = self._pairs([s for s in stmts if isinstance(s, LinkDecl)])
         nofly = self._pairs([s for s in stmts if isinstance(s, NoflyDecl)])
         events = self._events([s for s in stmts if isinstance(s, EventDecl)], horizon)
+        geo, geo_diags = geo_reference(stmts)
+        self.diags += geo_diags
         if any(d.is_error for d in self.diags):
             return None
         assert mission_decl and radio and move and horizon
@@ -234,6 +237,7 @@ class _Checker:
             objectives=objectives,
             description=mission_decl.description,
             spans={n: d.name.span for n, d in self.decls.items()},
+            geo=geo,
         )
 
     # -- structure: E201, E206 -----------------------------------------------------

@@ -30,6 +30,12 @@ __all__ = [
     "IncludeDecl",
     "OptimizeDecl",
     "EventDecl",
+    "Real",
+    "OriginDecl",
+    "CellDecl",
+    "AltitudeDecl",
+    "StepDurationDecl",
+    "GEO_STATEMENTS",
     "Statement",
     "MissionFile",
     "OBJECT_KINDS",
@@ -178,6 +184,61 @@ class EventDecl:
     span: Span
 
 
+# -- geo-reference (spec section 9) -------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Real:
+    """A number literal that may have a fractional part (``47.397742``, ``25``, ``-0.5``).
+
+    ``text`` is the literal as written, so messages can quote it exactly.
+    """
+
+    value: float
+    text: str
+    span: Span
+
+
+@dataclass(frozen=True)
+class OriginDecl:
+    """``origin LAT, LON``: the WGS84 latitude and longitude of grid point (0, 0)."""
+
+    latitude: Real
+    longitude: Real
+    span: Span
+
+
+@dataclass(frozen=True)
+class CellDecl:
+    """``cell N m``: metres per grid unit. ``unit`` is the word after the number, if any."""
+
+    size: Real
+    unit: Name | None
+    span: Span
+
+
+@dataclass(frozen=True)
+class AltitudeDecl:
+    """``altitude N m``: the flight altitude above the base."""
+
+    height: Real
+    unit: Name | None
+    span: Span
+
+
+@dataclass(frozen=True)
+class StepDurationDecl:
+    """``step duration N s``: seconds per step."""
+
+    seconds: Real
+    unit: Name | None
+    span: Span
+
+
+GEO_STATEMENTS = (OriginDecl, CellDecl, AltitudeDecl, StepDurationDecl)
+"""The statements that place the grid on Earth; a mission without them means what it did."""
+
+
 Statement = (
     MissionDecl
     | RangeDecl
@@ -190,6 +251,10 @@ Statement = (
     | IncludeDecl
     | OptimizeDecl
     | EventDecl
+    | OriginDecl
+    | CellDecl
+    | AltitudeDecl
+    | StepDurationDecl
 )
 
 

@@ -171,6 +171,36 @@ class AstBuilder:
         kind, a, b = children
         return (kind.value, (), (a, b))
 
+    # Geo-reference statements (spec section 9).
+
+    def origin_decl(self, children: list) -> ast.OriginDecl:
+        keyword, latitude, _, longitude = children
+        return ast.OriginDecl(latitude, longitude, self._span(keyword, longitude.span))
+
+    def cell_decl(self, children: list) -> ast.CellDecl:
+        keyword, size, unit = children
+        return ast.CellDecl(size, unit, self._span(keyword, (unit or size).span))
+
+    def altitude_decl(self, children: list) -> ast.AltitudeDecl:
+        keyword, height, unit = children
+        return ast.AltitudeDecl(height, unit, self._span(keyword, (unit or height).span))
+
+    def step_duration_decl(self, children: list) -> ast.StepDurationDecl:
+        keyword, _, seconds, unit = children
+        return ast.StepDurationDecl(seconds, unit, self._span(keyword, (unit or seconds).span))
+
+    def decimal(self, children: list) -> ast.Real:
+        whole, fraction = children
+        if fraction is None:
+            return ast.Real(float(whole.value), str(whole.value), whole.span)
+        # The post-lexer has put the whole literal (`-0.5`) into the FRACTION token.
+        s = whole.span
+        return ast.Real(
+            float(fraction.value),
+            fraction.value,
+            Span(self.path, s.line, s.column, fraction.end_line, fraction.end_column),
+        )
+
     # Shared pieces.
 
     def name_list(self, children: list) -> tuple[ast.Name, ...]:

@@ -53,6 +53,10 @@ SYNTAX_TEMPLATES: dict[str, str] = {
     "divert": "at step N: divert UAV to PLACE",
     "block": "at step N: block PLACE -- PLACE",
     "unblock": "at step N: unblock PLACE -- PLACE",
+    "origin": "origin LAT, LON",
+    "cell": "cell N m",
+    "altitude": "altitude N m",
+    "step": "step duration N s",
 }
 """The shape of each statement, by its first word (events: by their action word)."""
 

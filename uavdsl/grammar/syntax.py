@@ -68,6 +68,10 @@ STATEMENT_KEYWORDS = (
     "include",
     "optimize",
     "at",
+    "origin",
+    "cell",
+    "altitude",
+    "step",
 )
 """The words that can start a statement, used to suggest a fix for an unknown one."""
 
@@ -106,6 +110,7 @@ class _LinePostLexer(PostLex):
         max_name, max_digits = limits.MAX_NAME_LENGTH, limits.MAX_INT_DIGITS
         depth = 0
         previous = ""  # the type of the last token passed on ("" before the first)
+        last: Token | None = None  # that token
         for token in stream:
             kind = token.type
             if kind == "NAME":
@@ -125,7 +130,9 @@ class _LinePostLexer(PostLex):
                     depth -= 1
             elif kind == "INT" and len(token.value) > max_digits:
                 _check_int(token)
-            previous = kind
+            elif kind == "FRACTION":
+                token = _decimal(last, token)
+            previous, last = kind, token
             yield token
 
 
@@ -147,6 +154,30 @@ def _check_int(token: Token) -> None:
             token,
             help="mission numbers are grid units, steps and ranges; none needs this many digits",
         )
+
+
+def _decimal(whole: Token | None, fraction: Token) -> Token:
+    """``47`` then ``.397742`` -> one FRACTION token holding the literal ``47.397742``.
+
+    The grammar accepts a FRACTION only right after an INT; written apart
+    (``47 .39``) it is refused here, so a decimal number is one word.
+    """
+    if whole is None or whole.type != "INT" or whole.end_pos != fraction.start_pos:
+        raise TokenProblem(
+            "E010",
+            f"a decimal number is written without spaces, not `... {fraction.value}`",
+            fraction,
+            help="write it in one piece, such as `47.397742`",
+        )
+    digits = len(fraction.value) - 1
+    if digits > limits.MAX_INT_DIGITS:
+        raise TokenProblem(
+            "E005",
+            f"number has {digits} digits after the point; the limit is {limits.MAX_INT_DIGITS}",
+            fraction,
+            help="coordinates need at most 7 decimals (about 1 cm)",
+        )
+    return Token.new_borrow_pos("FRACTION", whole.value + fraction.value, fraction)
 
 
 def keyword_terminals(parser: Lark) -> dict[str, str]:
