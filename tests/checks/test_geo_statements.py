@@ -12,7 +12,9 @@ from uavdsl.grammar.loader import load_text
 from uavdsl.model import GeoReference
 
 ROOT = Path(__file__).resolve().parents[2]
-BASIC = "mission m\nradio range 7\nmove range 3\nbase hb at (0, 0)\ntarget t1 at (3, 0)\nuav u1 at hb\n"
+BASIC = (
+    "mission m\nradio range 7\nmove range 3\nbase hb at (0, 0)\ntarget t1 at (3, 0)\nuav u1 at hb\n"
+)
 
 
 def checked(text: str):
