@@ -134,20 +134,45 @@ class _Map:
             stroke_width=0.8,
         )
         w.open("g", class_="grid", stroke="#f0f0f0", stroke_width=0.6)
-        xs = nice_ticks(vp.min_x, vp.max_x)
-        ys = nice_ticks(vp.min_y, vp.max_y)
+        # A geo-referenced mission is labelled in metres from the origin (ticks
+        # at round metre values); any other in grid units.
+        geo = self.mission.geo
+        unit = geo.cell if geo is not None else 1.0
+        xs = nice_ticks(vp.min_x * unit, vp.max_x * unit)
+        ys = nice_ticks(vp.min_y * unit, vp.max_y * unit)
         for x in xs:
-            px = vp.px((x, 0))[0]
+            px = vp.px((x / unit, 0))[0]
             w.element("line", x1=px, y1=vp.top, x2=px, y2=bottom)
         for y in ys:
-            py = vp.px((0, y))[1]
+            py = vp.px((0, y / unit))[1]
             w.element("line", x1=vp.left, y1=py, x2=right, y2=py)
         w.close("g")
         w.open("g", class_="ticks", font_size=9, fill="#666666", font_family=FONT)
         for x in xs:
-            w.element("text", str(x), x=vp.px((x, 0))[0], y=bottom + 13, text_anchor="middle")
+            at = vp.px((x / unit, 0))[0]
+            w.element("text", str(x), x=at, y=bottom + 13, text_anchor="middle")
         for y in ys:
-            w.element("text", str(y), x=vp.left - 5, y=vp.px((0, y))[1] + 3, text_anchor="end")
+            at = vp.px((0, y / unit))[1] + 3
+            w.element("text", str(y), x=vp.left - 5, y=at, text_anchor="end")
+        if geo is not None:
+            middle = vp.top + vp.height / 2
+            w.element(
+                "text",
+                "metres east of the origin",
+                class_="axis-unit",
+                x=vp.left + vp.width / 2,
+                y=bottom + 24,
+                text_anchor="middle",
+            )
+            w.element(
+                "text",
+                "metres north",
+                class_="axis-unit",
+                x=vp.left - 32,
+                y=middle,
+                text_anchor="middle",
+                transform=f"rotate(-90 {vp.left - 32:g} {middle:g})",
+            )
         w.close("g")
 
     # -- the static mission ------------------------------------------------------------
@@ -460,6 +485,17 @@ def _title_lines(
             f"{m.sensing_range} · horizon {m.horizon} · {len(m.locations)} locations",
         )
     )
+    if m.geo is not None:
+        g = m.geo
+        lat = f"{abs(g.latitude):.6f}°{'N' if g.latitude >= 0 else 'S'}"
+        lon = f"{abs(g.longitude):.6f}°{'E' if g.longitude >= 0 else 'W'}"
+        lines.append(
+            (
+                "geo",
+                f"origin (0, 0) at {lat} {lon} (WGS84) · cell {g.cell:g} m · altitude "
+                f"{g.altitude:g} m · step {g.step_duration:g} s",
+            )
+        )
     if plan is not None:
         met = plan.metrics
         result = (
