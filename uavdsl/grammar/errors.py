@@ -120,6 +120,8 @@ def syntax_diagnostic(error: UnexpectedInput, text: str, path: str) -> Diagnosti
     found = _Found.of(token, at_end, context)
     if (diagnostic := _unclosed_parenthesis(found, context, path)) is not None:
         return diagnostic
+    if found.type == "FRACTION":
+        return _decimal_not_allowed(found, context, path)
     expected = _expected_terminals(error)
     label = _match_example(error, expected)
     if label is not None:
@@ -382,7 +384,28 @@ _EXAMPLE_PAIRS: tuple[tuple[str, tuple[str, ...]], ...] = tuple(
 _Builder = Callable[[_Found, frozenset[str], _Scanned, str], Diagnostic]
 
 
+def _decimal_not_allowed(found: _Found, context: _Scanned, path: str) -> Diagnostic:
+    """A decimal number where the language wants an integer (all but the geo statements)."""
+    whole = context.previous[0] if context.previous else ""
+    return _diagnostic(
+        "E010",
+        f"expected a whole number, found the decimal `{whole}{found.value}`",
+        found,
+        path,
+        help="only `origin`, `cell`, `altitude` and `step duration` take decimals; "
+        "grid coordinates, ranges and steps are integers",
+    )
+
+
 def _missing_comma(found: _Found, expected: frozenset[str], context: _Scanned, path: str):
+    if context.statement_word == "origin":
+        return _diagnostic(
+            "E012",
+            f"expected `,` between the latitude and the longitude, found {found.describe()}",
+            found,
+            path,
+            help="the statement is written `origin LAT, LON`, e.g. `origin 47.397742, 8.545594`",
+        )
     in_coordinate = bool(context.open_parens)
     if in_coordinate:
         return _diagnostic(
@@ -543,6 +566,7 @@ _CHARACTER_HELP = {
     ";": "write one statement per line, without `;`",
     "'": 'strings use double quotes: "..."',
     "\r": "a carriage return must be followed by a newline",
+    ".": "a decimal number has digits on both sides of the point: `47.0`, `0.5`",
 }
 
 
