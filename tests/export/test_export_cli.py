@@ -114,6 +114,15 @@ def test_per_uav_formats_need_a_directory(files: Path) -> None:
     assert (files / "taken").read_text(encoding="utf-8") == "x"
 
 
+def test_ardupilot_gets_whole_second_holds(files: Path) -> None:
+    result = export("--plan", "plan.json", "--format", "qgc", "-o", "o", "--firmware", "ardupilot")
+    assert result.exit_code == 0, result.output
+    doc = json.loads((files / "o" / "u1.plan").read_text(encoding="utf-8"))
+    assert doc["mission"]["firmwareType"] == 3
+    holds = [i["params"][0] for i in doc["mission"]["items"] if i["command"] == 16]
+    assert all(h == int(h) for h in holds)
+
+
 def test_plan_and_strategy_together_are_refused(files: Path) -> None:
     result = export("--plan", "plan.json", "--strategy", "aware", "--format", "qgc", "-o", "o")
     assert result.exit_code == 2 and "either --plan or --strategy" in result.stderr

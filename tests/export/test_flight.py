@@ -123,3 +123,15 @@ def test_a_mission_without_origin_cannot_be_flown() -> None:
     mission = mission_from(text + "\n")
     with pytest.raises(NotGeoReferenced):
         plan_flights(mission, plan_of(mission, {"u1": ((0, 0),), "u2": ((0, 0),)}))
+
+
+def test_whole_second_holds_for_ardupilot_do_not_drift() -> None:
+    text = RENDEZVOUS.replace("target t2 at (0, 6)", "target t2 at (0, 6)\nwaypoint w at (1, 0)")
+    mission = mission_from(text)
+    path = ((0, 0), (1, 0), (3, 0), (6, 0), (6, 3))
+    plan = plan_of(mission, {"u1": path, "u2": ((0, 0),) * 5})
+    flights = plan_flights(mission, plan, hold_resolution=1.0)
+    u1 = flights.flights[0]
+    assert [v.hold for v in u1.visits] == [0.0, 7.0, 3.0, 0.0, 0.0]
+    for v, (_, departure) in zip(u1.visits, timeline(flights, u1), strict=True):
+        assert abs(departure - v.leave * 10) <= 0.5

@@ -192,7 +192,10 @@ def export_command(
         ),
     ] = 10.0,
     firmware: Annotated[
-        Firmware, typer.Option("--firmware", help="firmwareType of the .plan files.")
+        Firmware,
+        typer.Option(
+            "--firmware", help="firmwareType of the .plan files; ardupilot: whole-second holds."
+        ),
     ] = Firmware.px4,
     time_limit: Annotated[
         float | None,
@@ -237,7 +240,12 @@ def _export(mission, plan, fmt, output, end, separation, firmware, inputs):
     from uavdsl.export import plan_flights
     from uavdsl.export.codes import BAD_EXPORT_OUTPUT
 
-    flights = plan_flights(mission, plan, end=end, separation=separation)
+    # ArduPilot keeps a waypoint's delay in whole seconds (AP_Mission stores param 1
+    # in a 16-bit integer): round there, against the plan's clock, so nothing drifts.
+    resolution = 1.0 if firmware == "ardupilot" else 0.1
+    flights = plan_flights(
+        mission, plan, end=end, separation=separation, hold_resolution=resolution
+    )
     frozen = frozenset(inputs)
     if fmt is ExportFormat.geojson:
         from uavdsl.export.geojson import geojson_text

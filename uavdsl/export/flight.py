@@ -15,7 +15,8 @@ clock starts when a UAV reaches its first waypoint (its start, at its
 altitude, after the takeoff). It should leave visit ``i`` at time
 ``leave * step_duration``; it gets there at the time it left the previous
 location plus the flight time, so its hold time (param 1 of the waypoint
-item) is the difference, rounded to 0.1 s. Each hold is computed from the
+item) is the difference, rounded to 0.1 s (to 1 s for ArduPilot, which keeps
+whole seconds). Each hold is computed from the
 plan's absolute time, so rounding never accumulates. The last visit holds
 until the end of the plan. This keeps the plan's synchronisation: at every
 step a UAV stands where the plan says it stands, so two UAVs that the plan
@@ -164,8 +165,13 @@ def plan_flights(
     *,
     end: str = "loiter",
     separation: float = DEFAULT_SEPARATION,
+    hold_resolution: float = 0.1,
 ) -> FlightPlan:
-    """The flights of every UAV of ``plan``; raises :class:`NotGeoReferenced` without origin."""
+    """The flights of every UAV of ``plan``; raises :class:`NotGeoReferenced` without origin.
+
+    Hold times are rounded to ``hold_resolution`` seconds: 0.1 s by default,
+    1 s for ArduPilot, which keeps a waypoint's delay in whole seconds.
+    """
     geo = mission.geo
     if geo is None:
         raise NotGeoReferenced(f"mission {mission.name!r} has no `origin`")
@@ -217,7 +223,7 @@ def plan_flights(
         for i, (p, arrive, leave) in enumerate(stretches):
             if i:
                 now += _distance(stretches[i - 1][0], p, geo.cell) / speed
-            hold = max(0.0, round(leave * T - now, 1))
+            hold = max(0.0, round(round((leave * T - now) / hold_resolution) * hold_resolution, 3))
             now += hold
             lat, lon = where(p)
             visits.append(Visit(p, lat, lon, arrive, leave, hold))
