@@ -149,6 +149,18 @@ def test_without_a_plan_the_mission_is_planned_on_the_fly(files: Path) -> None:
     assert "vertical separation: not needed" in result.stderr
 
 
+def test_no_plan_exits_1_and_writes_nothing(files: Path) -> None:
+    unreachable = (
+        "mission np\nradio range 3\nmove range 3\nhorizon 3\norigin 47.4, 8.5\ncell 25 m\n"
+        "base hb at (0, 0)\ntarget t1 at (30, 0)\nuav u1 at hb\n"
+    )
+    (files / "np.mission").write_text(unreachable, encoding="utf-8")
+    result = runner.invoke(app, ["export", "np.mission", "--format", "qgc", "-o", "out"])
+    assert result.exit_code == 1
+    assert "no plan to export" in result.stderr
+    assert not (files / "out").exists()
+
+
 BUNDLED = Path(__file__).resolve().parents[2] / "missions" / "relay_failure_geo.mission"
 GOLDEN = Path(__file__).parent / "golden"
 
