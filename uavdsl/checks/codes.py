@@ -315,10 +315,11 @@ RULES += (
         "One step is too short for a multirotor to make the mission's longest move.",
         _m(*_BASIC, *_GEO[:1], "cell 100 m", "step duration 10 s"),
         _m(*_BASIC, *_GEO[:1], "cell 100 m", "step duration 20 s"),
-        "The longest neighbour move (the move range, or a longer `link`) times the cell "
-        "size, divided by the step duration, is the speed a UAV needs to keep the plan's "
-        "timing. Above 20 m/s (a brisk cruise for a survey multirotor) the plan is probably "
-        "not flyable as timed; the help line names a step duration that brings it to 20 m/s.",
+        "The longest neighbour move (at most the move range, unless a `link` is "
+        "longer) times the cell size, divided by the step duration, is the speed a UAV "
+        "needs to keep the plan's timing. Above 20 m/s (a brisk cruise for a survey "
+        "multirotor) the plan is probably not flyable as timed; the help line names a step "
+        "duration that brings it to 20 m/s.",
     ),
     Rule(
         "W802",
