@@ -307,7 +307,7 @@ RULES += (
         _m(*_BASIC, "origin 47.397742, 8.545594"),
         _m(*_BASIC, *_GEO),
         "Without the size of a grid unit there is no way to place the grid's points on "
-        "Earth, so `cell N m` is required with `origin` (spec section 9).",
+        "Earth, so `cell N m` is required with `origin` (docs/export.md).",
     ),
     Rule(
         "W801",

@@ -20,8 +20,8 @@ RULES: tuple[Rule, ...] = (
         bad="uavdsl export missions/relay_failure.mission --format qgc -o out/",
         good="uavdsl export missions/relay_failure_geo.mission --format qgc -o out/",
         explanation="Export needs to know where grid point (0, 0) is and how large a grid "
-        "unit is: add `origin LATITUDE, LONGITUDE` and `cell N m` to the mission (spec "
-        "section 9). The diagnostic points at the `mission` statement and its help line "
+        "unit is: add `origin LATITUDE, LONGITUDE` and `cell N m` to the mission "
+        "(docs/export.md). The diagnostic points at the `mission` statement and its help line "
         "shows the two statements to add.",
     ),
     Rule(
