@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 from uavdsl.diagnostics import Diagnostic, Severity, Span
 from uavdsl.grammar.ast import (
+    GEO_STATEMENTS,
     AltitudeDecl,
     CellDecl,
     Name,
@@ -93,9 +94,8 @@ class _GeoChecker:
     def error(self, code: str, message: str, span: Span, help: str | None = None, notes=()):
         self.diags.append(Diagnostic(code, message, span, help=help, notes=tuple(notes)))
 
-    def once(self, stmts: Sequence[Statement], kind: type, what: str) -> Statement | None:
+    def once(self, found: list[Statement], what: str) -> Statement | None:
         """The first statement of a kind; repetitions are E206, as for `horizon`."""
-        found = [s for s in stmts if isinstance(s, kind)]
         for extra in found[1:]:
             self.error(
                 "E206",
@@ -169,10 +169,15 @@ def geo_reference(statements: Sequence[Statement]) -> tuple[GeoReference | None,
     or ``step duration`` without ``origin`` (shown by lint only, like W1xx).
     """
     c = _GeoChecker()
-    origin = c.once(statements, OriginDecl, "origin")
-    cell = c.once(statements, CellDecl, "cell")
-    altitude = c.once(statements, AltitudeDecl, "altitude")
-    step = c.once(statements, StepDurationDecl, "step duration")
+    by_kind: dict[type, list[Statement]] = {kind: [] for kind in GEO_STATEMENTS}
+    for s in statements:  # one pass: a mission may have 10^5 statements, these are few
+        found = by_kind.get(type(s))
+        if found is not None:
+            found.append(s)
+    origin = c.once(by_kind[OriginDecl], "origin")
+    cell = c.once(by_kind[CellDecl], "cell")
+    altitude = c.once(by_kind[AltitudeDecl], "altitude")
+    step = c.once(by_kind[StepDurationDecl], "step duration")
     lat = lon = size = height = seconds = None
     if isinstance(origin, OriginDecl):
         a, b = origin.latitude, origin.longitude
