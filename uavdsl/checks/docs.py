@@ -47,7 +47,9 @@ probably not what was meant.
 Code ranges: `E0xx` reading and syntax, `E1xx` names, `E2xx` the structure of
 a mission, `E3xx` numbers and objectives, `E4xx` places, `E5xx` events, `E6xx`
 limits, `E9xx` inputs of `uavdsl render`, `uavdsl simulate` and `uavdsl check`
-other than the mission, `W1xx` lint; `P1xx` and `P2xx` are the problems that
+other than the mission, `W1xx` lint;
+`E8xx` and `W8xx` are the geo-reference statements (`origin`, `cell`,
+`altitude`, `step duration`) and their lint warnings; `P1xx` and `P2xx` are the problems that
 `uavdsl check` finds in a plan ([below](#plan-problems-uavdsl-check)).
 
 ## Commands and exit codes
