@@ -10,3 +10,9 @@
   entry: uavdsl lint
   language: python
   files: \.mission$
+- id: uavdsl-fmt
+  name: uavdsl fmt
+  description: Check that .mission files are in the canonical layout (uavdsl fmt --check).
+  entry: uavdsl fmt --check
+  language: python
+  files: \.mission$

@@ -11,7 +11,18 @@ PACKAGE = Path(__file__).resolve().parents[1] / "uavdsl"
 
 # Each stage may import itself, the shared contracts and the stages before it.
 SHARED = {"uavdsl", "uavdsl.diagnostics", "uavdsl.limits", "uavdsl.model", "uavdsl.plan"}
-ORDER = ["grammar", "checks", "compile", "world", "solve", "runtime", "render", "cli"]
+ORDER = [
+    "grammar",
+    "fmt",
+    "checks",
+    "compile",
+    "world",
+    "solve",
+    "runtime",
+    "render",
+    "lsp",
+    "cli",
+]
 # `python -m uavdsl` is the command line's other door, so it belongs to the CLI layer.
 ENTRY_POINT = PACKAGE / "__main__.py"
 
@@ -55,7 +66,8 @@ def test_core_never_imports_the_cli() -> None:
     offenders = [
         str(p.relative_to(PACKAGE.parent))
         for p in SOURCES
-        if p.relative_to(PACKAGE).parts[0] != "cli" and p != ENTRY_POINT
+        if p.relative_to(PACKAGE).parts[0] != "cli"
+        and p != ENTRY_POINT
         and any(m.startswith("uavdsl.cli") for m in imported_modules(p))
     ]
     assert offenders == []

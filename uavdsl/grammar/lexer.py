@@ -42,7 +42,7 @@ from typing import Any
 from lark import Token, UnexpectedCharacters, UnexpectedToken
 from lark.lexer import Lexer, LexerState
 
-__all__ = ["MissionLexer"]
+__all__ = ["MissionLexer", "LayoutScanner"]
 
 _new_token = getattr(Token, "_future_new", Token)
 """``Token(...)`` without the check for the deprecated ``type_`` keyword that
@@ -191,3 +191,48 @@ class MissionLexer(Lexer):
         counter.char_pos, counter.line, counter.line_start_pos = pos, line, line_start
         counter.column = pos - line_start + 1
         lexer_state.last_token = last
+
+
+class LayoutScanner:
+    """The tokens of one line of text, comments included, without any parser state.
+
+    For tools that look at how a mission is written rather than what it means
+    (the formatter, syntax highlighting tests): built from the same terminals
+    as :class:`MissionLexer`, tried in the same order, with keywords left as
+    the NAME they are spelled with. :meth:`scan` gives ``(terminal, text)``
+    pairs, the white space of ``skip`` dropped, or ``None`` when some character
+    of the line starts no token (a statement written in a newer version of the
+    language, or a typo): such a line is for the caller to leave alone.
+    """
+
+    def __init__(self, terminals: Any, skip: tuple[str, ...] = ("WS",)) -> None:
+        patterns = [t for t in terminals if t.pattern.type == "re"]
+        scanned = [
+            t
+            for t in terminals
+            if t.name not in skip
+            and not (
+                t.pattern.type == "str"
+                and any(re.fullmatch(p.pattern.to_regexp(), t.pattern.value) for p in patterns)
+            )
+        ]
+        scanned.sort(key=_lark_order)
+        space = "|".join(t.pattern.to_regexp() for t in terminals if t.name in skip)
+        alternatives = "|".join(f"(?P<{t.name}>{t.pattern.to_regexp()})" for t in scanned)
+        self._skip = re.compile(f"(?>(?:{space})*)" if space else "")
+        self._token = re.compile(f"{self._skip.pattern}(?:{alternatives})")
+
+    def scan(self, line: str) -> list[tuple[str, str]] | None:
+        """The ``(terminal name, text)`` tokens of ``line``, or ``None`` if it cannot be lexed."""
+        tokens: list[tuple[str, str]] = []
+        pos, end = 0, len(line)
+        while pos < end:
+            found = self._token.match(line, pos)
+            if found is None:
+                if self._skip.match(line, pos).end() >= end:
+                    break  # only white space was left
+                return None
+            kind = found.lastgroup
+            tokens.append((kind, found.group(kind)))
+            pos = found.end()
+        return tokens
