@@ -32,6 +32,7 @@ __all__ = [
     "Report",
     "analyze",
     "check_file",
+    "check_loaded",
     "load_checked",
     "CheckedMissionError",
 ]
@@ -222,3 +223,13 @@ def load_checked(path: str | os.PathLike[str]) -> Mission:
     if result.mission is None:
         raise CheckedMissionError(result.errors, loaded.sources)
     return result.mission
+
+
+def check_loaded(loaded: LoadedMission, *, lint: bool = False) -> FileReport:
+    """Check and (with ``lint``) lint a mission the caller has already loaded.
+
+    For programs that load the text themselves, such as the language server
+    (:func:`uavdsl.grammar.loader.load_buffer` for an editor's unsaved text):
+    the same checks and diagnostics as ``uavdsl lint`` on that file.
+    """
+    return _report(loaded, lint)

@@ -33,7 +33,14 @@ from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.grammar import ast
 from uavdsl.grammar.parser import parse
 
-__all__ = ["LoadedMission", "load", "load_text", "decode_source", "display_path"]
+__all__ = [
+    "LoadedMission",
+    "load",
+    "load_text",
+    "load_buffer",
+    "decode_source",
+    "display_path",
+]
 
 _BOM = "\ufeff"
 _CONTROL_SHARE = 0.10
@@ -379,3 +386,34 @@ def _reason(error: BaseException) -> str:
             return "permission denied"
         return os.strerror(error.errno).lower()
     return str(error)
+
+
+def load_buffer(path: str | Path, text: str) -> LoadedMission:
+    """Like :func:`load`, but the root file's text is ``text`` (an editor's unsaved buffer).
+
+    The text gets the checks of a file read from disk (size, binary content,
+    empty file, syntax); its includes are read from disk relative to ``path``
+    under the same rules and limits as :func:`load`'s.
+    """
+    root = os.fspath(path)
+    loader = _Loader(root)
+    data = text.encode("utf-8", errors="surrogatepass")
+    if len(data) > limits.MAX_FILE_BYTES:
+        loader.report(
+            "E004",
+            f"`{root}` is {len(data)} bytes; the limit is {limits.MAX_FILE_BYTES}",
+            Span.point(root),
+        )
+        return loader.result([])
+    loader.sources[root] = text
+    decoded, problem = decode_source(data, root)
+    if problem is not None or decoded is None:
+        loader.diagnostics.append(problem)
+        return loader.result([])
+    logical = os.path.abspath(root)
+    loader.tree = os.path.realpath(os.path.dirname(logical))
+    real = os.path.realpath(logical)
+    loader.names[real] = root
+    loader.expanded.add(real)
+    statements = loader.parse_text(text, root, is_root=True)
+    return loader.result(loader.expand(statements, root, logical, [(real, root)]))
