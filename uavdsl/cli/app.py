@@ -47,6 +47,7 @@ COMMAND_MODULES = (
     "uavdsl.cli.simulate",  # simulate
     "uavdsl.cli.render",  # render
     "uavdsl.cli.fmt",  # fmt
+    "uavdsl.cli.lsp",  # lsp
 )
 for _module in COMMAND_MODULES:
     importlib.import_module(_module)
