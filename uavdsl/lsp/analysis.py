@@ -238,14 +238,24 @@ def _reachable_by(mission: Mission, name: str) -> str:
     return "reachable by " + ", ".join(steps)
 
 
-def _names(statement: ast.Statement) -> Iterator[tuple[ast.Name, bool]]:
-    """Every object name in a statement, with whether it is declared there."""
-    if isinstance(statement, ast.OptimizeDecl | ast.MissionDecl):
-        return  # objectives and the mission's own name are not object names
+def _names(statement: ast.Statement) -> list[tuple[ast.Name, bool]]:
+    """Every object name in a statement, with whether it is declared there.
+
+    The statements of a large mission (declarations) take the direct path; any
+    other statement, including kinds this module has never heard of, is walked.
+    """
+    if isinstance(statement, ast.ObjectDecl | ast.UavDecl):
+        at = statement.at
+        return (
+            [(statement.name, True), (at, False)]
+            if type(at) is ast.Name
+            else [(statement.name, True)]
+        )
+    if isinstance(statement, ast.OptimizeDecl | ast.MissionDecl | ast.LatticeDecl):
+        return []  # objectives and the mission's own name are not object names
     declared = getattr(statement, "name", None)
-    if isinstance(declared, ast.Name):
-        yield declared, True
-    yield from ((n, False) for n in _uses(statement, skip=declared))
+    found = [(declared, True)] if isinstance(declared, ast.Name) else []
+    return found + [(n, False) for n in _uses(statement, skip=declared)]
 
 
 def _uses(value: object, skip: object) -> Iterator[ast.Name]:
