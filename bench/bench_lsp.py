@@ -32,8 +32,17 @@ from pygls.lsp.client import LanguageClient  # noqa: E402
 from pygls.uris import from_fs_path  # noqa: E402
 
 from uavdsl.lsp.analysis import analyse  # noqa: E402
+from uavdsl.lsp.incremental import ParseCache  # noqa: E402
 
 GOAL_S = 0.5
+EDITS = {
+    # a word typed on one line (the line count stays): only that statement is reparsed
+    "edit a line": lambda text: text.replace("uav u2 at hb", "uav u2 at bh"),
+    # a line inserted near the top: every statement below it moves
+    "insert a line": lambda text: text.replace(
+        "base hb at (0, 0)\n", "base hb at (0, 0)\nhorizon 60\n"
+    ),
+}
 
 
 def big_mission(waypoints: int) -> str:
@@ -72,23 +81,49 @@ async def measure(path: Path, text: str, changes: int) -> dict[str, object]:
     )
     await until(1)
     open_s = arrived[1][0] - started
-    latencies, counts = [], []
-    for version in range(2, changes + 2):
-        edited = text.replace("uav u2 at hb", "uav u2 at bh") if version % 2 == 0 else text
-        sent = time.perf_counter()
-        client.text_document_did_change(
-            types.DidChangeTextDocumentParams(
-                types.VersionedTextDocumentIdentifier(uri=uri, version=version),
-                [types.TextDocumentContentChangeWholeDocument(text=edited)],
+    latencies: dict[str, list[float]] = {kind: [] for kind in EDITS}
+    counts = []
+    version = 1
+    for kind, edit in EDITS.items():
+        for i in range(changes):
+            version += 1
+            edited = edit(text) if i % 2 == 0 else text  # then back
+            sent = time.perf_counter()
+            client.text_document_did_change(
+                types.DidChangeTextDocumentParams(
+                    types.VersionedTextDocumentIdentifier(uri=uri, version=version),
+                    [types.TextDocumentContentChangeWholeDocument(text=edited)],
+                )
             )
-        )
-        await until(version)
-        latencies.append(arrived[version][0] - sent)
-        counts.append(arrived[version][1])
+            await until(version)
+            latencies[kind].append(arrived[version][0] - sent)
+            counts.append(arrived[version][1])
     await client.shutdown_async(None)
     client.exit(None)
     await client.stop()
     return {"open_s": open_s, "change_s": latencies, "diagnostics": counts}
+
+
+def _median_time(run, repeat: int = 3) -> float:
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        run()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def _in_process(path: Path, text: str, edit) -> float:
+    """The analysis the server runs after one edit, with its parse cache, in this process."""
+    cache = ParseCache()
+    analyse(str(path), text, cache)
+    state = {"text": text}
+
+    def step() -> None:
+        state["text"] = edit(text) if state["text"] == text else text
+        analyse(str(path), state["text"], cache)
+
+    return _median_time(step)
 
 
 def main() -> None:
@@ -101,40 +136,41 @@ def main() -> None:
         path = Path(scratch) / "big.mission"
         path.write_text(text, encoding="utf-8")
         analyse(str(path), text)  # build the parser once, as the server has
-        direct = []
-        for _ in range(3):
-            t0 = time.perf_counter()
-            analyse(str(path), text)
-            direct.append(time.perf_counter() - t0)
+        full = _median_time(lambda: analyse(str(path), text))
+        cached = {kind: _in_process(path, text, edit) for kind, edit in EDITS.items()}
         server = asyncio.run(measure(path, text, args.changes))
-    changes = server["change_s"]
-    median_change = statistics.median(changes)
-    row = {
+    rows = []
+    for kind in EDITS:
+        latencies = server["change_s"][kind]
+        median = statistics.median(latencies)
+        rows.append(
+            {
+                "edit": kind,
+                "full_analysis_s": round(full, 3),
+                "cached_analysis_s": round(cached[kind], 3),
+                "change_to_diagnostics_median_s": round(median, 3),
+                "change_to_diagnostics_max_s": round(max(latencies), 3),
+                "over_full_analysis": round(median / full, 2),
+                "goal_met": median <= GOAL_S,
+            }
+        )
+    keys = list(rows[0])
+    print(f"{args.waypoints} waypoints ({text.count(chr(10))} lines); goal {GOAL_S} s per change")
+    print(" | ".join(keys))
+    for row in rows:
+        print(" | ".join(str(row[k]) for k in keys))
+    print(f"open to first diagnostics: {server['open_s']:.3f} s")
+    result = {
         "waypoints": args.waypoints,
         "lines": text.count("\n"),
-        "analysis_median_s": round(statistics.median(direct), 3),
-        "open_to_diagnostics_s": round(server["open_s"], 3),
-        "change_to_diagnostics_median_s": round(median_change, 3),
-        "change_to_diagnostics_max_s": round(max(changes), 3),
-        "server_over_analysis": round(median_change / statistics.median(direct), 2),
         "goal_s": GOAL_S,
-        "goal_met": median_change <= GOAL_S,
+        "open_to_diagnostics_s": round(server["open_s"], 3),
+        "rows": rows,
         "diagnostics_per_change": server["diagnostics"],
     }
-    keys = [
-        "waypoints",
-        "analysis_median_s",
-        "open_to_diagnostics_s",
-        "change_to_diagnostics_median_s",
-        "change_to_diagnostics_max_s",
-        "server_over_analysis",
-        "goal_met",
-    ]
-    print(" | ".join(keys))
-    print(" | ".join(str(row[k]) for k in keys))
     out = ROOT / "bench" / "results" / "lsp.json"
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(row, indent=2) + "\n", encoding="utf-8")
+    out.write_text(json.dumps(result, indent=2) + "\n", encoding="utf-8")
     print(f"wrote {out.relative_to(ROOT)}")
 
 

@@ -23,7 +23,7 @@ from __future__ import annotations
 import errno
 import os
 import stat
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
@@ -388,12 +388,19 @@ def _reason(error: BaseException) -> str:
     return str(error)
 
 
-def load_buffer(path: str | Path, text: str) -> LoadedMission:
+def load_buffer(
+    path: str | Path,
+    text: str,
+    parse_root: Callable[[str, str], ast.MissionFile] | None = None,
+) -> LoadedMission:
     """Like :func:`load`, but the root file's text is ``text`` (an editor's unsaved buffer).
 
     The text gets the checks of a file read from disk (size, binary content,
     empty file, syntax); its includes are read from disk relative to ``path``
-    under the same rules and limits as :func:`load`'s.
+    under the same rules and limits as :func:`load`'s. ``parse_root``, if
+    given, parses the root text instead of :func:`~uavdsl.grammar.parser.parse`
+    (same signature and result; an editor's cache that reparses only what
+    changed); included files are always parsed by ``parse``.
     """
     root = os.fspath(path)
     loader = _Loader(root)
@@ -415,5 +422,21 @@ def load_buffer(path: str | Path, text: str) -> LoadedMission:
     real = os.path.realpath(logical)
     loader.names[real] = root
     loader.expanded.add(real)
-    statements = loader.parse_text(text, root, is_root=True)
+    if parse_root is None:
+        statements = loader.parse_text(text, root, is_root=True)
+    else:
+        try:
+            statements = list(parse_root(text, root).statements)
+        except MissionError as error:
+            loader.diagnostics.extend(error.diagnostics)
+            statements = []
+        else:
+            if not statements:  # what parse_text reports for a root without statements
+                empty = not text.strip()
+                loader.report(
+                    "E003",
+                    "the mission file is empty" if empty else "the file has no statements",
+                    Span.point(root),
+                    help="a mission starts with `mission NAME`",
+                )
     return loader.result(loader.expand(statements, root, logical, [(real, root)]))

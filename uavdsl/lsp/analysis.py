@@ -25,6 +25,7 @@ from uavdsl.diagnostics import Diagnostic, Span
 from uavdsl.grammar import ast
 from uavdsl.grammar.loader import LoadedMission, load_buffer
 from uavdsl.grammar.syntax import build_parser, keyword_terminals
+from uavdsl.lsp.incremental import ParseCache
 from uavdsl.model import Mission, squared_distance
 
 __all__ = [
@@ -270,10 +271,14 @@ def _uses(value: object, skip: object) -> Iterator[ast.Name]:
             yield from _uses(getattr(value, field.name), skip)
 
 
-def analyse(path: str, text: str) -> Analysis:
-    """Load (``text`` as the root, includes from disk), check and lint, then index the result."""
+def analyse(path: str, text: str, cache: ParseCache | None = None) -> Analysis:
+    """Load (``text`` as the root, includes from disk), check and lint, then index the result.
+
+    With a ``cache`` (one per document, used by one thread at a time) only the
+    statements around what changed since its last text are parsed again.
+    """
     path = os.path.abspath(path)
-    loaded = load_buffer(path, text)
+    loaded = load_buffer(path, text, cache.parse if cache is not None else None)
     report = check_loaded(loaded, lint=True)
     declarations: dict[str, Declaration] = {}
     occurrences: list[Occurrence] = []

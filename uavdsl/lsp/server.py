@@ -30,6 +30,7 @@ from pygls.workspace.position_codec import ServerTextPosition
 from uavdsl import __version__
 from uavdsl.diagnostics import Diagnostic, Severity, Span
 from uavdsl.lsp.analysis import Analysis, analyse, completions, file_of, suggested_fix
+from uavdsl.lsp.incremental import ParseCache
 
 __all__ = ["MissionServer", "create_server", "DEBOUNCE_SECONDS"]
 
@@ -66,6 +67,12 @@ class MissionServer(LanguageServer):
         self.published: dict[str, set[str]] = {}
         """For each open document, the URIs it published diagnostics to."""
         self.pending: dict[str, asyncio.Task] = {}
+        """Analyses waiting for more changes (cancelled by the next change)."""
+        self.caches: dict[str, ParseCache] = {}
+        self.locks: dict[str, asyncio.Lock] = {}
+        self.analysed: dict[str, int | None] = {}
+        """The version of each document its last published analysis saw."""
+        """One analysis of a document at a time: its parse cache is not shared between threads."""
 
     # -- analysis
 
@@ -82,13 +89,24 @@ class MissionServer(LanguageServer):
 
     async def analyse_later(self, uri: str) -> None:
         await asyncio.sleep(DEBOUNCE_SECONDS)
-        document = self.workspace.get_text_document(uri)
-        version, text = document.version, document.source
-        try:
-            analysis = await asyncio.to_thread(analyse, self.path_of(uri), text)
-        except Exception:  # noqa: BLE001 - a bug in the front end must not stop the server
-            self.report_bug("analysis")
-            return
+        # From here on the analysis is not cancelled: a worker thread cannot be stopped,
+        # and the next analysis of this document waits for it (the lock).
+        if self.pending.get(uri) is asyncio.current_task():
+            del self.pending[uri]
+        async with self.locks.setdefault(uri, asyncio.Lock()):
+            document = self.workspace.text_documents.get(uri)
+            if document is None:
+                return  # closed meanwhile
+            version, text = document.version, document.source
+            if version is not None and self.analysed.get(uri) == version:
+                return  # a change queued behind the last analysis, which saw this version
+            cache = self.caches.setdefault(uri, ParseCache())
+            try:
+                analysis = await asyncio.to_thread(analyse, self.path_of(uri), text, cache)
+            except Exception:  # noqa: BLE001 - a bug in the front end must not stop the server
+                self.caches.pop(uri, None)
+                self.report_bug("analysis")
+                return
         current = self.workspace.text_documents.get(uri)
         if current is not None and current.version == version:
             self.accept(uri, version, analysis)
@@ -101,6 +119,7 @@ class MissionServer(LanguageServer):
 
     def accept(self, uri: str, version: int | None, analysis: Analysis) -> None:
         self.analyses[uri] = analysis
+        self.analysed[uri] = version
         if analysis.declarations:
             self.named[uri] = analysis
         self.publish(uri, version, analysis)
@@ -132,6 +151,8 @@ class MissionServer(LanguageServer):
             task.cancel()
         self.analyses.pop(uri, None)
         self.named.pop(uri, None)
+        self.caches.pop(uri, None)
+        self.analysed.pop(uri, None)
         for target in self.published.pop(uri, set()):
             self.text_document_publish_diagnostics(
                 types.PublishDiagnosticsParams(uri=target, diagnostics=[])
@@ -240,6 +261,7 @@ def create_server() -> MissionServer:
     @_guarded("didSave")
     def did_save(ls: MissionServer, params: types.DidSaveTextDocumentParams) -> None:
         for uri in list(ls.workspace.text_documents):  # an included file may have changed
+            ls.analysed.pop(uri, None)
             ls.schedule(uri)
 
     @server.feature(types.TEXT_DOCUMENT_DID_CLOSE)
