@@ -15,9 +15,11 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from tests.checks.mangle import mangled
 from uavdsl.checks.resolve import check
 from uavdsl.compile.compiler import compile_mission
-from uavdsl.fmt import format_source, format_text
+from uavdsl.diagnostics import MissionError
+from uavdsl.fmt import format_source, format_text, meaning
 from uavdsl.grammar.loader import load, load_text
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -131,3 +133,22 @@ def test_generated_missions_keep_their_meaning_and_formatting_is_idempotent(text
     after = check(load_text(formatted, "g.mission")).mission
     assert after == before
     assert facts_of(after) == facts_of(before)
+
+
+TEXTS = tuple(p.read_text(encoding="utf-8") for p in ROOTS)
+
+
+@SETTINGS
+@given(text=mangled(TEXTS), layout=st.integers(0, 3))
+def test_mangled_missions_are_formatted_faithfully_or_left_alone(text: str, layout: int) -> None:
+    """Whatever a person typed: a syntax error is reported, anything else keeps its meaning."""
+    text = messy(text, layout) if layout else text
+    try:
+        before = meaning("m.mission", text)
+    except MissionError:
+        with pytest.raises(MissionError):
+            format_source(text, "m.mission")
+        return
+    formatted = format_source(text, "m.mission")
+    assert meaning("m.mission", formatted) == before
+    assert format_text(formatted) == formatted

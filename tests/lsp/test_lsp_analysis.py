@@ -35,6 +35,12 @@ def test_unsaved_text_is_analysed_with_its_includes_read_from_disk(tmp_path: Pat
     analysis = analyse(str(root), text)
     assert analysis.mission is not None and analysis.mission.relays == ("r1",)
     assert analysis.declarations["r1"].span.file.endswith("part.mission")
+    uses = analysis.references("r1")
+    assert [(Path(o.span.file).name, o.span.line, o.declaration) for o in uses] == [
+        ("part.mission", 3, True),
+        ("m.mission", 4, False),
+    ]
+    assert [s.name for s in analysis.symbols(str(root))] == ["m", "hb", "t", "u"]
 
 
 def test_unsaved_text_follows_the_loaders_include_rules(tmp_path: Path) -> None:
