@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -61,14 +62,24 @@ def test_statements_the_formatter_has_never_seen_follow_the_same_rules(
     assert one(written) == canonical
 
 
-def _scanner_with(*extra: TerminalDef) -> LayoutScanner:
-    return LayoutScanner([*mission_parser().terminals, *extra])
+UPCOMING = ("%", "->", "47.39")
+"""Text that statements being added to the grammar lex, and that the grammar may not lex yet."""
 
 
-NEWER_LEXER = _scanner_with(
-    TerminalDef("PERCENT", PatternStr("%")),
-    TerminalDef("ARROW", PatternStr("->")),
-    TerminalDef("DECIMAL", PatternRE(r"-?[0-9]+\.[0-9]+"), priority=1),
+def _lexes(terminal: TerminalDef) -> bool:
+    return any(re.fullmatch(terminal.pattern.to_regexp(), text) for text in UPCOMING)
+
+
+# The lexer as it was before those statements (their terminals taken out, if merged), and
+# one that knows them: the names are the test's own, so they never clash with the grammar's.
+OLDER_LEXER = LayoutScanner([t for t in mission_parser().terminals if not _lexes(t)])
+NEWER_LEXER = LayoutScanner(
+    [
+        *mission_parser().terminals,
+        TerminalDef("TEST_PERCENT", PatternStr("%")),
+        TerminalDef("TEST_ARROW", PatternStr("->")),
+        TerminalDef("TEST_DECIMAL", PatternRE(r"-?[0-9]+\.[0-9]+"), priority=1),
+    ]
 )
 
 
@@ -90,8 +101,20 @@ def test_tokens_a_newer_lexer_knows_get_the_generic_rules(written: str, canonica
         "network loss 5%   to 40%  ",
         "traffic r4 ->hb rate 2",
         "origin 47.39,   8.54",
+    ],
+)
+def test_a_line_with_tokens_the_lexer_does_not_know_is_left_byte_identical(line: str) -> None:
+    text = f"mission  m\n{line}\nrelay   r1 at (1,1)\n"
+    assert format_text(text, scanner=OLDER_LEXER) == f"mission m\n{line}\nrelay r1 at (1, 1)\n"
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
         'target t at (1, 2) "unterminated',
         "base hb at (0,\r0)",
+        "relay r1 @ (3, 0)   ",
+        "horizon 5 ; horizon 6",
     ],
 )
 def test_a_line_the_lexer_cannot_read_is_left_byte_identical(line: str) -> None:

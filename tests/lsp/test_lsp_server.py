@@ -261,15 +261,9 @@ async def test_completion_offers_keywords_and_names_where_they_fit(
     await change_document(client, uri, 2, text)  # as typed: the names known before stay known
     places = await complete(client, uri, at(10, 10))
     assert places == ["gate", "hb", "r1", "r2", "t1", "far"]  # in declaration order
-    assert await complete(client, uri, at(11, 11)) == [
-        "abort",
-        "block",
-        "divert",
-        "fail",
-        "lose",
-        "repair",
-        "unblock",
-    ]
+    events = await complete(client, uri, at(11, 11))
+    assert {"abort", "block", "divert", "fail", "lose", "repair", "unblock"} <= set(events)
+    assert "hb" not in events and "mission" not in events
     assert await complete(client, uri, at(12, 17)) == ["u1", "u2"]
     starts = await complete(client, uri, at(13, 3))
     assert {"radio", "relay", "uav", "mission", "at"} <= set(starts)

@@ -47,6 +47,22 @@ KEYWORD_SCOPES: dict[str, tuple[str, ...]] = {
         "nofly",
         "from",
         "to",
+        # statements announced for the language; a word appears only once the grammar has it
+        "network",
+        "bandwidth",
+        "loss",
+        "picture",
+        "size",
+        "priority",
+        "traffic",
+        "rate",
+        "origin",
+        "cell",
+        "altitude",
+        "duration",
+        "lost",
+        "hold",
+        "return",
     ),
 }
 
