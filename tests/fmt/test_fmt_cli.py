@@ -131,3 +131,16 @@ def test_the_pre_commit_hook_runs_the_check_on_mission_files() -> None:
     hooks = {h["id"]: h for h in yaml.safe_load((ROOT / ".pre-commit-hooks.yaml").read_text())}
     assert hooks["uavdsl-fmt"]["entry"] == "uavdsl fmt --check"
     assert hooks["uavdsl-fmt"]["files"] == r"\.mission$"
+
+
+def test_a_dash_formats_stdin_to_stdout() -> None:
+    result = runner.invoke(app, ["fmt", "-"], input=UGLY)
+    assert (result.exit_code, result.stdout) == (0, CANONICAL)
+    assert runner.invoke(app, ["fmt", "--check", "-"], input=UGLY).exit_code == 1
+    assert runner.invoke(app, ["fmt", "--check", "-"], input=CANONICAL).exit_code == 0
+
+
+def test_stdin_with_a_syntax_error_prints_nothing_on_stdout() -> None:
+    result = runner.invoke(app, ["fmt", "-"], input=BROKEN)
+    assert (result.exit_code, result.stdout) == (1, "")
+    assert "<stdin>:2:16: E014" in result.stderr

@@ -63,25 +63,35 @@ def _write(path: Path, data: bytes) -> None:
         raise
 
 
-def _format_one(path: Path, *, check: bool, diff: bool) -> tuple[str, str | None]:
-    """``("same"|"changed"|"error", output)`` for one file; writes it unless checking."""
+def _formatted(data: bytes, shown: str) -> tuple[str | None, str | None, str]:
+    """``(source, formatted, "")`` for a mission's bytes, or ``(None, None, errors shown)``."""
     from uavdsl import limits
     from uavdsl.checks.formats import text as render
     from uavdsl.diagnostics import MissionError
     from uavdsl.fmt import format_source
     from uavdsl.grammar.loader import decode_source
 
-    shown = str(path)
-    data = path.read_bytes()[: limits.MAX_FILE_BYTES + 1]
     if len(data) > limits.MAX_FILE_BYTES:
-        return "error", f"{shown}: the file is larger than {limits.MAX_FILE_BYTES} bytes"
+        return None, None, f"{shown}: the file is larger than {limits.MAX_FILE_BYTES} bytes"
     source, problem = decode_source(data, shown)
     if problem is not None:
-        return "error", render([problem], {shown: source} if source else {}).rstrip("\n")
+        return None, None, render([problem], {shown: source} if source else {}).rstrip("\n")
     try:
-        formatted = format_source(source, shown)
+        return source, format_source(source, shown), ""
     except MissionError as exc:
-        return "error", render(exc.diagnostics, {shown: source}).rstrip("\n")
+        return None, None, render(exc.diagnostics, {shown: source}).rstrip("\n")
+
+
+def _format_one(path: Path, *, check: bool, diff: bool) -> tuple[str, str | None]:
+    """``("same"|"changed"|"error", output)`` for one file; writes it unless checking."""
+    from uavdsl import limits
+
+    shown = str(path)
+    with path.open("rb") as handle:
+        data = handle.read(limits.MAX_FILE_BYTES + 1)
+    source, formatted, errors = _formatted(data, shown)
+    if source is None or formatted is None:
+        return "error", errors
     if formatted == source:
         return "same", None
     if diff:
@@ -96,6 +106,23 @@ def _format_one(path: Path, *, check: bool, diff: bool) -> tuple[str, str | None
         bom = _BOM if data.startswith(_BOM) else b""
         _write(path, bom + formatted.encode("utf-8"))
     return "changed", None
+
+
+def _format_stdin(*, check: bool) -> int:
+    """Format stdin to stdout (for editors' format-on-save); nothing on stdout on an error."""
+    import click
+
+    from uavdsl import limits
+
+    data = click.get_binary_stream("stdin").read(limits.MAX_FILE_BYTES + 1)
+    source, formatted, errors = _formatted(data, "<stdin>")
+    if source is None or formatted is None:
+        typer.echo(errors, err=True)
+        return EXIT_PROBLEMS
+    if check:
+        return EXIT_PROBLEMS if formatted != source else EXIT_CLEAN
+    typer.echo(formatted, nl=False)
+    return EXIT_CLEAN
 
 
 @app.command("fmt")
@@ -116,7 +143,12 @@ def fmt(
         typer.Option("--diff", help="Write nothing; print a unified diff of the changes (exit 1)."),
     ] = False,
 ) -> None:
-    """Rewrite mission files in the canonical layout (spacing, alignment, blank lines)."""
+    """Rewrite mission files in the canonical layout (spacing, alignment, blank lines).
+
+    With PATH `-`, the mission is read from stdin and written, formatted, to stdout.
+    """
+    if paths == ["-"]:
+        raise typer.Exit(_format_stdin(check=check))
     files, problems = _mission_files(paths)
     for problem in problems:
         typer.echo(f"uavdsl: error: {problem}", err=True)
