@@ -31,46 +31,50 @@ from uavdsl.grammar.parser import parse
 __all__ = ["ParseCache", "shift"]
 
 
+_PLAIN = frozenset({str, int, float, bool, type(None)})
+"""Field values without spans inside (names, numbers, strings)."""
+
+
 def shift(value: object, lines: int) -> object:
     """``value`` (an AST node, a tuple of them, a span) moved down by ``lines`` lines.
 
     Moving every statement after an inserted line is the cost of an edit in a
     large file, so the frozen nodes are copied without their ``__init__`` (the
-    copy has the same field values, only its spans moved); the kind of each
-    field value is looked up once per type.
+    copy has the same field values, only its spans moved), spans inline.
     """
     kind = type(value)
     if kind is Span:
-        moved = object.__new__(Span)
-        fields = moved.__dict__
-        fields.update(value.__dict__)
-        fields["line"] += lines
-        fields["end_line"] += lines
-        return moved
+        return _moved_span(value, lines)
     if kind is tuple:
         return tuple(shift(v, lines) for v in value)
-    if _is_node(kind):
-        moved = object.__new__(kind)
-        moved.__dict__.update(
-            {
-                name: item if _is_plain(type(item)) else shift(item, lines)
-                for name, item in value.__dict__.items()
-            }
-        )
-        return moved
-    return value
+    if not _is_node(kind):
+        return value
+    fields = {}
+    for name, item in value.__dict__.items():
+        item_kind = type(item)
+        if item_kind is Span:
+            item = _moved_span(item, lines)
+        elif item_kind not in _PLAIN:
+            item = shift(item, lines)
+        fields[name] = item
+    moved = object.__new__(kind)
+    object.__setattr__(moved, "__dict__", fields)
+    return moved
+
+
+def _moved_span(span: Span, lines: int) -> Span:
+    fields = dict(span.__dict__)
+    fields["line"] += lines
+    fields["end_line"] += lines
+    moved = object.__new__(Span)
+    object.__setattr__(moved, "__dict__", fields)
+    return moved
 
 
 @functools.cache
 def _is_node(kind: type) -> bool:
     """A frozen dataclass whose fields live in its ``__dict__`` (every AST node)."""
     return dataclasses.is_dataclass(kind) and not hasattr(kind, "__slots__")
-
-
-@functools.cache
-def _is_plain(kind: type) -> bool:
-    """A value without spans inside (a name, a number, a string)."""
-    return kind in (str, int, float, bool, type(None))
 
 
 class ParseCache:
