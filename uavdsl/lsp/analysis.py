@@ -95,10 +95,25 @@ class Analysis:
     path: str
     loaded: LoadedMission
     report: FileReport
-    declarations: Mapping[str, Declaration]
-    occurrences: tuple[Occurrence, ...]
-    includes: tuple[tuple[Span, str], ...]
-    """Each ``include`` statement's span and the absolute path of the file it names."""
+
+    @functools.cached_property
+    def _index(self) -> _Index:
+        # Built on the first question, not with the diagnostics: after a change to a
+        # large file the diagnostics are published without waiting for it.
+        return _index(self.loaded.statements)
+
+    @property
+    def declarations(self) -> Mapping[str, Declaration]:
+        return self._index.declarations
+
+    @property
+    def occurrences(self) -> tuple[Occurrence, ...]:
+        return self._index.occurrences
+
+    @property
+    def includes(self) -> tuple[tuple[Span, str], ...]:
+        """Each ``include`` statement's span and the absolute path of the file it names."""
+        return self._index.includes
 
     @property
     def mission(self) -> Mission | None:
@@ -279,11 +294,22 @@ def analyse(path: str, text: str, cache: ParseCache | None = None) -> Analysis:
     """
     path = os.path.abspath(path)
     loaded = load_buffer(path, text, cache.parse if cache is not None else None)
-    report = check_loaded(loaded, lint=True)
+    return Analysis(path, loaded, check_loaded(loaded, lint=True))
+
+
+@dataclass(frozen=True)
+class _Index:
+    declarations: Mapping[str, Declaration]
+    occurrences: tuple[Occurrence, ...]
+    includes: tuple[tuple[Span, str], ...]
+
+
+def _index(statements: Sequence[ast.Statement]) -> _Index:
+    """Where every name is declared and used, and what every include names."""
     declarations: dict[str, Declaration] = {}
     occurrences: list[Occurrence] = []
     includes: list[tuple[Span, str]] = []
-    for statement in loaded.statements:
+    for statement in statements:
         if isinstance(statement, ast.IncludeDecl):
             base = os.path.dirname(file_of(statement.span))
             includes.append((statement.span, os.path.normpath(os.path.join(base, statement.path))))
@@ -296,7 +322,7 @@ def analyse(path: str, text: str, cache: ParseCache | None = None) -> Analysis:
                 declarations[name.value] = Declaration(
                     name.value, kind, name.span, statement.span, place
                 )
-    return Analysis(path, loaded, report, declarations, tuple(occurrences), tuple(includes))
+    return _Index(declarations, tuple(occurrences), tuple(includes))
 
 
 def suggested_fix(diagnostic: Diagnostic) -> str | None:

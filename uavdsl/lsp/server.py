@@ -120,7 +120,7 @@ class MissionServer(LanguageServer):
     def accept(self, uri: str, version: int | None, analysis: Analysis) -> None:
         self.analyses[uri] = analysis
         self.analysed[uri] = version
-        if analysis.declarations:
+        if analysis.loaded.statements:  # it parsed: its names are worth keeping
             self.named[uri] = analysis
         self.publish(uri, version, analysis)
 
