@@ -335,3 +335,24 @@ async def test_broken_documents_never_crash_the_server(
     assert client.error is None
     assert [m.message for m in client.log_messages if "internal error" in m.message] == []
     close_document(client, uri)
+
+
+async def test_a_problem_in_an_included_file_is_shown_in_that_file(
+    client: LanguageClient, project: Path
+) -> None:
+    part = project / "parts" / "area.mission"
+    part.write_text(part.read_text() + "relay r9 at nowhere\n")
+    part_uri = uri_of(part)
+    client.diagnostics.pop(part_uri, None)
+    uri, found = await open_document(client, project / "demo.mission")
+    assert found == []  # the root itself is fine (and with an error, lint does not run)
+
+    async def included() -> list[types.Diagnostic]:
+        while part_uri not in client.diagnostics:
+            await client.wait_for_notification(types.TEXT_DOCUMENT_PUBLISH_DIAGNOSTICS)
+        return list(client.diagnostics[part_uri])
+
+    (error,) = await asyncio.wait_for(included(), TIMEOUT)
+    assert (error.code, error.range.start.line) == ("E102", 4)
+    assert error.message.startswith("unknown name `nowhere`")
+    close_document(client, uri)
