@@ -11,7 +11,20 @@ PACKAGE = Path(__file__).resolve().parents[1] / "uavdsl"
 
 # Each stage may import itself, the shared contracts and the stages before it.
 SHARED = {"uavdsl", "uavdsl.diagnostics", "uavdsl.limits", "uavdsl.model", "uavdsl.plan"}
-ORDER = ["grammar", "checks", "compile", "world", "solve", "runtime", "render", "export", "api", "cli"]
+ORDER = [
+    "grammar",
+    "fmt",
+    "checks",
+    "compile",
+    "world",
+    "solve",
+    "runtime",
+    "render",
+    "export",
+    "api",
+    "lsp",
+    "cli",
+]
 # `python -m uavdsl` is the command line's other door, so it belongs to the CLI layer.
 ENTRY_POINT = PACKAGE / "__main__.py"
 
