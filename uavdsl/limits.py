@@ -53,3 +53,16 @@ MAX_POSITION_CELLS = 3_000_000
 Only locations a UAV can have reached by that step count (breadth-first
 distance from its start), so large maps with short horizons stay plannable.
 """
+
+# -- the unreliable network (spec section 8) -------------------------------------------
+
+MAX_BANDWIDTH = 1_000_000
+"""Largest ``network bandwidth`` (messages per link, per direction, per step)."""
+MAX_PICTURE_SIZE = 10_000
+"""Largest ``picture size`` (messages per picture)."""
+MAX_TRAFFIC_RATE = 10_000
+"""Largest ``rate`` of one background flow (messages per step)."""
+MAX_FLOWS = 1_000
+"""Most ``traffic`` statements in one mission."""
+
+__all__ += ["MAX_BANDWIDTH", "MAX_PICTURE_SIZE", "MAX_TRAFFIC_RATE", "MAX_FLOWS"]

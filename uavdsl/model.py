@@ -19,7 +19,16 @@ from typing import Literal
 
 from uavdsl.diagnostics import Span
 
-__all__ = ["Point", "Event", "Mission", "neighbour_map", "pairs_within", "squared_distance"]
+__all__ = [
+    "Point",
+    "Event",
+    "Flow",
+    "NetworkSettings",
+    "Mission",
+    "neighbour_map",
+    "pairs_within",
+    "squared_distance",
+]
 
 Point = tuple[int, int]
 
@@ -47,6 +56,59 @@ class Event:
     place: Point | None = None
     pair: tuple[Point, Point] | None = None
     span: Span | None = field(default=None, compare=False)
+
+
+# -- the unreliable network (spec section 8) -----------------------------------------
+
+Discipline = Literal["mission", "fifo"]
+
+
+@dataclass(frozen=True)
+class Flow:
+    """A background flow: ``rate`` messages per step from ``source`` to ``destination``.
+
+    Active at the steps ``start..end`` inclusive (``end`` ``None``: to the horizon).
+    """
+
+    source: str
+    destination: str
+    rate: int
+    start: int = 0
+    end: int | None = None
+    span: Span | None = field(default=None, compare=False)
+
+    def active(self, step: int) -> bool:
+        return self.start <= step and (self.end is None or step <= self.end)
+
+
+@dataclass(frozen=True)
+class NetworkSettings:
+    """The simulated network's parameters; the defaults are the ideal network.
+
+    ``bandwidth`` is in messages per link, per direction, per step (``None``:
+    unlimited); ``loss_near`` and ``loss_far`` are the loss percentages of one
+    message over a link of length 0 and of length the radio range (linear in
+    between); ``picture_size`` is in messages. ``declared`` is true when the
+    mission file has any ``network``, ``picture`` or ``traffic`` statement,
+    which makes simulation use the unreliable network.
+    """
+
+    bandwidth: int | None = None
+    loss_near: float = 0.0
+    loss_far: float = 0.0
+    picture_size: int = 1
+    priority: Discipline = "mission"
+    flows: tuple[Flow, ...] = ()
+    declared: bool = False
+    spans: Mapping[str, Span] = field(default_factory=dict, compare=False)
+    """Where each setting was given (``bandwidth``, ``loss``, ``picture``, ``priority``)."""
+
+    @property
+    def ideal(self) -> bool:
+        """Whether the unreliable network would behave exactly as the ideal one."""
+        return (
+            self.bandwidth is None and self.loss_near == 0 and self.loss_far == 0 and not self.flows
+        )
 
 
 def pairs_within(points: Sequence[Point], radius: int) -> Iterator[tuple[int, int]]:
@@ -125,6 +187,8 @@ class Mission:
     description: str | None = None
     spans: Mapping[str, Span] = field(default_factory=dict, compare=False)
     """Where each name was declared, for diagnostics of later stages."""
+    network: NetworkSettings = NetworkSettings()
+    """The simulated network's settings (spec section 8); the default is the ideal network."""
 
     @property
     def radio_nodes(self) -> tuple[str, ...]:

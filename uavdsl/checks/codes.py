@@ -256,3 +256,93 @@ RULES: tuple[Rule, ...] = (
         "neighbour pair.",
     ),
 )
+
+# -- the unreliable network (spec section 8): E7xx errors, W2xx warnings ---------------
+
+_NET = ("relay r1 at (0, 6)",)
+_SATURATE = ("network bandwidth 1", "traffic r1 -> hb rate 2", "traffic u1 -> hb rate 2")
+
+RULES += (
+    Rule(
+        "E701",
+        "bad-percentage",
+        "A percentage is outside 0..100 or is not written as `A%` or `A.B%`.",
+        _m(*_BASIC, "network loss 5% to 140%"),
+        _m(*_BASIC, "network loss 5% to 40%"),
+        "The loss of `network loss A% to B%` is a probability: each percentage is a number "
+        "from 0 to 100, an integer or with a decimal point (`2.5%`), written without spaces.",
+    ),
+    Rule(
+        "E702",
+        "loss-decreasing",
+        "The loss at the radio range is lower than the loss at distance 0.",
+        _m(*_BASIC, "network loss 40% to 5%"),
+        _m(*_BASIC, "network loss 5% to 40%"),
+        "`network loss A% to B%` makes the loss of a message over a link grow linearly with "
+        "the link's length, from A% at distance 0 to B% at the radio range. A signal does not "
+        "get more reliable with distance, so B must be at least A; write the same percentage "
+        "twice for a loss that does not depend on distance.",
+    ),
+    Rule(
+        "E703",
+        "unknown-priority",
+        "`network priority` names a discipline that does not exist.",
+        _m(*_BASIC, "network priority fast"),
+        _m(*_BASIC, "network priority fifo"),
+        "The disciplines are `mission` (the default: every node sends picture messages "
+        "before background ones, pictures the base lacks first, oldest first) and `fifo` "
+        "(every link serves messages in arrival order).",
+    ),
+    Rule(
+        "E704",
+        "flow-endpoint-kind",
+        "A `traffic` flow starts or ends at an object that has no radio.",
+        _m(*_BASIC, "traffic t1 -> hb rate 1"),
+        _m(*_BASIC, *_NET, "traffic r1 -> hb rate 1"),
+        "Background traffic flows between radio nodes: the base, the relays and the UAVs. "
+        "Targets and waypoints are locations, not nodes. An unknown name is E102.",
+    ),
+    Rule(
+        "E705",
+        "flow-to-itself",
+        "A `traffic` flow goes from a node to itself.",
+        _m(*_BASIC, *_NET, "traffic r1 -> r1 rate 1"),
+        _m(*_BASIC, *_NET, "traffic r1 -> hb rate 1"),
+        "A flow to itself would cross no link and load nothing; it is almost certainly a "
+        "typing mistake for another node.",
+    ),
+    Rule(
+        "E706",
+        "flow-interval-reversed",
+        "A `traffic` flow's active interval ends before it starts.",
+        _m(*_BASIC, *_NET, "traffic r1 -> hb rate 1 from step 9 to step 3"),
+        _m(*_BASIC, *_NET, "traffic r1 -> hb rate 1 from step 3 to step 9"),
+        "`from step N to step M` is inclusive and needs N <= M. A step outside 0..horizon is "
+        "E501, a rate of 0 is E301, a repeated `network` setting is E206.",
+    ),
+    Rule(
+        "W201",
+        "base-saturated",
+        "Background traffic fills every link the base can have, so under `fifo` no picture "
+        "can get through.",
+        _m(*_BASIC, *_NET, *_SATURATE, "network priority fifo"),
+        _m(*_BASIC, *_NET, *_SATURATE, "network priority mission"),
+        "Under `network priority fifo` a link serves its messages in arrival order. The base "
+        "can link only to the relays within radio range of it and to the UAVs. When each of "
+        "them is the source of flows to the base, active at every step, that send more than "
+        "the bandwidth, every link into the base is saturated: the queues grow without end and "
+        "a picture waits behind them forever. The `mission` priority sends pictures first and "
+        "is not warned about. (Flows routed over several hops are not counted, so the warning "
+        "never fires on a mission where pictures can get through.)",
+    ),
+    Rule(
+        "W202",
+        "total-loss",
+        "Every message over every link is lost: no picture can ever be shared.",
+        _m(*_BASIC, "network loss 100% to 100%"),
+        _m(*_BASIC, "network loss 10% to 100%"),
+        "With `network loss 100% to 100%` no message crosses any link, not even between nodes "
+        "at the same location, so no picture ever reaches the base and the mission fails in "
+        "simulation. Lower the loss at short distances.",
+    ),
+)

@@ -15,6 +15,7 @@ from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 
 from uavdsl.checks.events import event_issues
+from uavdsl.checks.network import network_lint
 from uavdsl.diagnostics import Diagnostic, Severity, Span
 from uavdsl.model import Mission, Point, squared_distance
 
@@ -206,6 +207,7 @@ def lint(mission: Mission) -> list[Diagnostic]:
     found += _undeliverable(mission, reachable)
     found += _unused_waypoints(mission, reachable)
     found += _idle_events(mission)
+    found += network_lint(mission)
     return sorted(found, key=Diagnostic.sort_key)
 
 

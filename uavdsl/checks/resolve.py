@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING, Protocol
 
 from uavdsl import limits
 from uavdsl.checks.events import event_issues
+from uavdsl.checks.network import check_network
 from uavdsl.diagnostics import Diagnostic, Span
 from uavdsl.grammar.ast import (
     OBJECTIVES,
@@ -210,6 +211,7 @@ class _Checker:
         links = self._pairs([s for s in stmts if isinstance(s, LinkDecl)])
         nofly = self._pairs([s for s in stmts if isinstance(s, NoflyDecl)])
         events = self._events([s for s in stmts if isinstance(s, EventDecl)], horizon)
+        network = check_network(self, stmts, horizon)
         if any(d.is_error for d in self.diags):
             return None
         assert mission_decl and radio and move and horizon
@@ -234,6 +236,7 @@ class _Checker:
             objectives=objectives,
             description=mission_decl.description,
             spans={n: d.name.span for n, d in self.decls.items()},
+            network=network,
         )
 
     # -- structure: E201, E206 -----------------------------------------------------

@@ -30,6 +30,13 @@ __all__ = [
     "IncludeDecl",
     "OptimizeDecl",
     "EventDecl",
+    "Percent",
+    "BandwidthDecl",
+    "LossDecl",
+    "PriorityDecl",
+    "PictureSizeDecl",
+    "TrafficDecl",
+    "NETWORK_STATEMENTS",
     "Statement",
     "MissionFile",
     "OBJECT_KINDS",
@@ -178,6 +185,81 @@ class EventDecl:
     span: Span
 
 
+# -- the unreliable network (spec section 8) -----------------------------------------
+
+
+@dataclass(frozen=True)
+class Percent:
+    """A percentage ``A%`` or ``A.B%`` as written; :attr:`value` is its number.
+
+    ``fraction`` is the part after the decimal point, ``fraction_digits`` how
+    many digits it was written with (``2.05%`` has fraction 5, two digits).
+    ``spaced`` is true when white space separates its parts (``5 %``), which
+    the checks refuse.
+    """
+
+    whole: Number
+    fraction: Number | None
+    fraction_digits: int
+    spaced: bool
+    span: Span
+
+    @property
+    def value(self) -> float:
+        if self.fraction is None:
+            return float(self.whole.value)
+        return float(f"{self.whole.value}.{abs(self.fraction.value):0{self.fraction_digits}d}")
+
+
+@dataclass(frozen=True)
+class BandwidthDecl:
+    """``network bandwidth N``: messages per link, per direction, per step."""
+
+    value: Number
+    span: Span
+
+
+@dataclass(frozen=True)
+class LossDecl:
+    """``network loss A% to B%``: loss linear in a link's length, A% at 0, B% at the radio range."""
+
+    near: Percent
+    far: Percent
+    span: Span
+
+
+@dataclass(frozen=True)
+class PriorityDecl:
+    """``network priority mission|fifo``: the queue discipline of every node."""
+
+    discipline: Name
+    span: Span
+
+
+@dataclass(frozen=True)
+class PictureSizeDecl:
+    """``picture size N``: messages per picture."""
+
+    value: Number
+    span: Span
+
+
+@dataclass(frozen=True)
+class TrafficDecl:
+    """``traffic A -> B rate R [from step N to step M]``: a background flow."""
+
+    source: Name
+    destination: Name
+    rate: Number
+    start: Number | None
+    end: Number | None
+    span: Span
+
+
+NETWORK_STATEMENTS = (BandwidthDecl, LossDecl, PriorityDecl, PictureSizeDecl, TrafficDecl)
+"""The statements that make ``simulate`` use the unreliable network (spec section 8)."""
+
+
 Statement = (
     MissionDecl
     | RangeDecl
@@ -190,6 +272,11 @@ Statement = (
     | IncludeDecl
     | OptimizeDecl
     | EventDecl
+    | BandwidthDecl
+    | LossDecl
+    | PriorityDecl
+    | PictureSizeDecl
+    | TrafficDecl
 )
 
 

@@ -52,6 +52,10 @@ class _Text:
 _ESCAPE = re.compile(r"\\([\\\"])")
 
 
+def _token_span(token: Token) -> Span:
+    return Span("", token.line, token.column, token.end_line, token.end_column)
+
+
 def unquote(literal: str) -> str:
     r"""The text of a string literal: ``\"`` and ``\\`` are the only escapes."""
     return _ESCAPE.sub(r"\1", literal[1:-1])
@@ -170,6 +174,55 @@ class AstBuilder:
     def edge_action(self, children: list) -> tuple:
         kind, a, b = children
         return (kind.value, (), (a, b))
+
+    # The unreliable network (spec section 8).
+
+    def bandwidth_decl(self, children: list) -> ast.BandwidthDecl:
+        keyword, _, value = children
+        return ast.BandwidthDecl(value, self._span(keyword, value.span))
+
+    def loss_decl(self, children: list) -> ast.LossDecl:
+        keyword, _, near, _, far = children
+        return ast.LossDecl(near, far, self._span(keyword, far.span))
+
+    def priority_decl(self, children: list) -> ast.PriorityDecl:
+        keyword, _, name = children
+        return ast.PriorityDecl(name, self._span(keyword, name.span))
+
+    def priority_name(self, children: list) -> ast.Name:
+        (word,) = children
+        return word if isinstance(word, ast.Name) else self.NAME(word)
+
+    def picture_decl(self, children: list) -> ast.PictureSizeDecl:
+        keyword, _, value = children
+        return ast.PictureSizeDecl(value, self._span(keyword, value.span))
+
+    def traffic_decl(self, children: list) -> ast.TrafficDecl:
+        keyword, source, _, destination, _, rate, window = children
+        start, end = window if window is not None else (None, None)
+        last = end.span if end is not None else rate.span
+        return ast.TrafficDecl(source, destination, rate, start, end, self._span(keyword, last))
+
+    def traffic_window(self, children: list) -> tuple[ast.Number, ast.Number]:
+        _, _, start, _, _, end = children
+        return (start, end)
+
+    def percent(self, children: list) -> ast.Percent:
+        whole, dot, fraction, sign = children
+        pieces = [whole.span] if fraction is None else [whole.span, _token_span(dot), fraction.span]
+        pieces.append(_token_span(sign))
+        spaced = any(
+            a.end_line != b.line or a.end_column != b.column
+            for a, b in zip(pieces, pieces[1:], strict=False)
+        )
+        digits = 0 if fraction is None else fraction.span.end_column - fraction.span.column
+        return ast.Percent(
+            whole,
+            fraction,
+            digits,
+            spaced,
+            Span(self.path, whole.span.line, whole.span.column, sign.end_line, sign.end_column),
+        )
 
     # Shared pieces.
 

@@ -53,6 +53,9 @@ SYNTAX_TEMPLATES: dict[str, str] = {
     "divert": "at step N: divert UAV to PLACE",
     "block": "at step N: block PLACE -- PLACE",
     "unblock": "at step N: unblock PLACE -- PLACE",
+    "network": "network bandwidth N | network loss A% to B% | network priority mission|fifo",
+    "picture": "picture size N",
+    "traffic": "traffic NAME -> NAME rate N [from step N to step M]",
 }
 """The shape of each statement, by its first word (events: by their action word)."""
 

@@ -68,6 +68,9 @@ STATEMENT_KEYWORDS = (
     "include",
     "optimize",
     "at",
+    "network",
+    "picture",
+    "traffic",
 )
 """The words that can start a statement, used to suggest a fix for an unknown one."""
 
