@@ -17,6 +17,7 @@ import yaml
 
 from uavdsl.cli.app import app
 from uavdsl.cli.common import CannotRun, exit_cannot_run, load_mission, load_plan
+from uavdsl.cli.network_text import network_step_lines, network_summary_lines
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Metrics
 from uavdsl.runtime.report import SimulationReport, StepRecord, trace_lines
@@ -29,6 +30,11 @@ class OutputFormat(enum.StrEnum):
     TEXT = "text"
     JSON = "json"
     YAML = "yaml"
+
+
+class NetworkChoice(enum.StrEnum):
+    IDEAL = "ideal"
+    UNRELIABLE = "unreliable"
 
 
 class Strategy(enum.StrEnum):
@@ -64,6 +70,7 @@ def _step_lines(mission: Mission, rec: StepRecord, prev: StepRecord | None) -> l
     others = [n for n in base_group if n != mission.base and n in mission.uavs]
     if others:
         lines.append(f"  in contact with the base: {', '.join(others)}")
+    lines.extend(network_step_lines(rec.network))
     new = [t for t, s in rec.received.items() if s == rec.step]
     if new:
         lines.append(f"  the base receives {', '.join(new)}")
@@ -118,6 +125,7 @@ def format_report_text(report: SimulationReport) -> str:
                 f"  {u}: {len(a.explanations)} explanations, {a.replans} replans"
                 + ("" if a.done_at is None else f", done at step {a.done_at}")
             )
+    lines.extend(network_summary_lines(report.network))
     rows = [("length", "length", None), ("total staleness", "staleness", None)]
     rows += [(f"{t} taken/received", "target", t) for t in mission.targets]
     table = [["metrics", "plan (predicted)", "simulation (real)"]]
@@ -159,6 +167,14 @@ def simulate_command(
         float,
         typer.Option("--time-limit", min=0.01, help="Seconds allowed to each reasoning call."),
     ] = DEFAULT_TIME_LIMIT,
+    network: Annotated[
+        NetworkChoice | None,
+        typer.Option(
+            "--network",
+            help="The simulated network (default: unreliable when the mission has network "
+            "statements, else ideal; docs/network.md).",
+        ),
+    ] = None,
 ) -> None:
     """Simulate a mission: agents observe, explain surprises and replan (spec section 6)."""
     try:
@@ -172,7 +188,12 @@ def simulate_command(
                 plan = plan_mission(mission, strategy.value).plan
             except NoPlan as exc:
                 raise CannotRun(f"{mission_file}: no initial plan: {exc.message}") from None
-        report = simulate(mission, plan, replan=not no_replan, seed=seed, time_limit=time_limit)
+        from uavdsl.runtime.network import network_for
+
+        radio = network_for(mission, seed, None if network is None else network.value)
+        report = simulate(
+            mission, plan, replan=not no_replan, seed=seed, time_limit=time_limit, network=radio
+        )
     except CannotRun as exc:
         exit_cannot_run(exc)
     except PlanMismatch as exc:

@@ -7,21 +7,39 @@ layers satisfy the interface:
 - :class:`IdealNetwork` (the default): the ideal network of spec section 3,
   with the contact groups and picture sharing of :mod:`uavdsl.world` (every
   node gets every picture held in its contact group, at once);
-- the unreliable network of spec section 6 (lossy, limited, competing traffic)
-  plugs in here later: same method, seeded by ``seed``.
+- :class:`~uavdsl.runtime.radio.unreliable.UnreliableNetwork`: the unreliable
+  network of spec section 8 (lossy, limited links, competing traffic), seeded
+  by ``seed``; see :mod:`uavdsl.runtime.radio` and ``docs/network.md``.
+
+:func:`network_for` chooses between them: any ``network``, ``picture`` or
+``traffic`` statement selects the unreliable network, and the ``--network``
+option of ``uavdsl simulate`` overrides the file.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 from uavdsl.model import Mission, Point
 from uavdsl.world.network import AwareNetwork, linked_pairs
 from uavdsl.world.pictures import Holdings, share
 
-__all__ = ["Exchange", "SimulatedNetwork", "IdealNetwork"]
+if TYPE_CHECKING:
+    from uavdsl.runtime.radio.trace import NetworkStep, NetworkSummary
+
+__all__ = [
+    "NETWORK_KINDS",
+    "Exchange",
+    "SimulatedNetwork",
+    "IdealNetwork",
+    "UnreliableNetwork",
+    "network_for",
+]
+
+NETWORK_KINDS = ("ideal", "unreliable")
+"""The simulated networks ``--network`` chooses from."""
 
 
 @dataclass(frozen=True)
@@ -31,6 +49,8 @@ class Exchange:
     links: tuple[tuple[str, str], ...]
     groups: tuple[frozenset[str], ...]
     holdings: Mapping[str, frozenset[str]]
+    trace: NetworkStep | None = None
+    """What the unreliable network did at the step (``None`` for the ideal network)."""
 
 
 class SimulatedNetwork(Protocol):
@@ -44,6 +64,10 @@ class SimulatedNetwork(Protocol):
         holdings: Holdings,
     ) -> Exchange:
         """Links, contact groups and holdings after the radio traffic of ``step``."""
+        ...
+
+    def summary(self) -> NetworkSummary | None:
+        """The network's counters for the run so far (``None``: nothing to report)."""
         ...
 
 
@@ -65,3 +89,22 @@ class IdealNetwork:
         groups = self._model.contact_groups(uav_locations, up)
         links = linked_pairs(self.mission, uav_locations, up)
         return Exchange(links=links, groups=groups, holdings=share(holdings, groups))
+
+    def summary(self) -> None:
+        """The ideal network has no counters: nothing is ever lost or queued."""
+        return None
+
+
+def network_for(mission: Mission, seed: int = 0, kind: str | None = None) -> SimulatedNetwork:
+    """The simulated network of ``mission``: ``kind`` (``ideal`` | ``unreliable``) if given,
+    else the unreliable network when the mission has any network statement."""
+    if kind is None:
+        kind = "unreliable" if mission.network.declared else "ideal"
+    if kind not in NETWORK_KINDS:
+        raise ValueError(f"unknown network {kind!r}; expected one of {', '.join(NETWORK_KINDS)}")
+    if kind == "unreliable":
+        return UnreliableNetwork(mission, seed)
+    return IdealNetwork(mission, seed)
+
+
+from uavdsl.runtime.radio.unreliable import UnreliableNetwork  # noqa: E402  (it imports Exchange)

@@ -16,6 +16,7 @@ from typing import Any
 from uavdsl.model import Event, Mission, Point
 from uavdsl.plan import Metrics
 from uavdsl.runtime.agent import AgentReport, Decision
+from uavdsl.runtime.radio.trace import NetworkStep, NetworkSummary
 
 __all__ = ["TRACE_FORMAT", "UavRecord", "StepRecord", "SimulationReport", "trace_lines"]
 
@@ -48,10 +49,12 @@ class StepRecord:
     events: tuple[Event, ...]
     refused: tuple[str, ...]
     agents: Mapping[str, Decision]
+    network: NetworkStep | None = None
+    """The unreliable network's trace of the step (``None`` on the ideal network)."""
 
     def to_dict(self) -> dict[str, Any]:
         """The step line of the trace (``docs/trace-format.md``)."""
-        return {
+        out = {
             "step": self.step,
             "uavs": {
                 u: {
@@ -73,6 +76,9 @@ class StepRecord:
             "refused": list(self.refused),
             "agents": {u: _decision_dict(d) for u, d in self.agents.items() if d.noteworthy},
         }
+        if self.network is not None:
+            out["network"] = self.network.to_dict()
+        return out
 
 
 def _event_dict(ev: Event) -> dict[str, Any]:
@@ -115,6 +121,8 @@ class SimulationReport:
     metrics: Metrics
     steps: tuple[StepRecord, ...]
     agents: Mapping[str, AgentReport]
+    network: NetworkSummary | None = None
+    """The unreliable network's counters (``None`` on the ideal network)."""
 
     @property
     def success(self) -> bool:
@@ -122,7 +130,7 @@ class SimulationReport:
 
     def to_dict(self) -> dict[str, Any]:
         """The JSON/YAML report of ``uavdsl simulate`` (``docs/agents.md``)."""
-        return {
+        out = {
             "mission": self.mission.name,
             "strategy": self.strategy,
             "seed": self.seed,
@@ -133,6 +141,9 @@ class SimulationReport:
             "agents": {u: a.to_dict() for u, a in self.agents.items()},
             "steps": [s.to_dict() for s in self.steps],
         }
+        if self.network is not None:
+            out["network"] = self.network.to_dict()
+        return out
 
 
 def _metrics(m: Metrics) -> dict[str, Any]:
@@ -142,7 +153,7 @@ def _metrics(m: Metrics) -> dict[str, Any]:
 
 def _header(report: SimulationReport) -> dict[str, Any]:
     m = report.mission
-    return {
+    header: dict[str, Any] = {
         "format": TRACE_FORMAT,
         "mission": m.name,
         "strategy": report.strategy,
@@ -159,6 +170,9 @@ def _header(report: SimulationReport) -> dict[str, Any]:
         "uavs": [{"name": u, "start": list(m.position[u])} for u in m.uavs],
         "plan": {u: [list(p) for p in path] for u, path in report.plan.items()},
     }
+    if report.network is not None:
+        header["network"] = dict(report.network.settings)
+    return header
 
 
 def trace_lines(report: SimulationReport) -> Iterator[str]:
@@ -167,6 +181,8 @@ def trace_lines(report: SimulationReport) -> Iterator[str]:
     for step in report.steps:
         yield _dumps(step.to_dict())
     summary = {"success": report.success, **_metrics(report.metrics)}
+    if report.network is not None:
+        summary["network"] = report.network.to_dict()
     yield _dumps({"summary": summary})
 
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Plan
 from uavdsl.runtime.agent import Agent, BlindAgent, Decision, brief
-from uavdsl.runtime.network import IdealNetwork, SimulatedNetwork
+from uavdsl.runtime.network import SimulatedNetwork, network_for
 from uavdsl.runtime.report import SimulationReport, StepRecord, UavRecord
 from uavdsl.runtime.truth import GroundTruth, WorldState
 
@@ -67,6 +67,7 @@ def _record(
         events=state.events,
         refused=state.refused,
         agents=decisions,
+        network=state.network,
     )
 
 
@@ -89,7 +90,7 @@ def simulate(
     that does not belong to the mission; never raises for a failed mission.
     """
     _check_plan(mission, plan)
-    world = GroundTruth(mission, network if network is not None else IdealNetwork(mission, seed))
+    world = GroundTruth(mission, network if network is not None else network_for(mission, seed))
     agents: dict[str, Agent | BlindAgent] = {}
     for u in mission.uavs:
         briefing = brief(mission, plan, u)
@@ -123,4 +124,5 @@ def simulate(
         metrics=world.recorder.metrics(),
         steps=tuple(steps),
         agents={u: a.report() for u, a in agents.items()},
+        network=world.network.summary(),
     )

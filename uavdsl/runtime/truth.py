@@ -32,6 +32,7 @@ from functools import cached_property
 from uavdsl.model import Event, Mission, Point, squared_distance
 from uavdsl.runtime.network import IdealNetwork, SimulatedNetwork
 from uavdsl.runtime.observation import Observation
+from uavdsl.runtime.radio.trace import NetworkStep
 from uavdsl.runtime.routes import next_hop, ordered_pair
 from uavdsl.world.metrics import MetricsRecorder
 from uavdsl.world.network import group_index
@@ -70,6 +71,8 @@ class WorldState:
     refused: tuple[str, ...]
     """UAVs whose move into this step was refused (not a usable neighbour pair)."""
     base: str
+    network: NetworkStep | None = None
+    """What the unreliable network did at this step (``None`` on the ideal network)."""
 
     @property
     def base_pictures(self) -> frozenset[str]:
@@ -239,4 +242,5 @@ class GroundTruth:
             events=events,
             refused=refused,
             base=mission.base,
+            network=exchange.trace,
         )
