@@ -40,6 +40,7 @@ from uavdsl.compile import compile_mission, strategy_modules
 from uavdsl.compile.terms import name_term, point_term, symbol_int, symbol_name, symbol_point
 from uavdsl.model import Mission, Point
 from uavdsl.runtime.observation import Fluent, Observation, ObservedLiteral
+from uavdsl.runtime.radio.channel import lossy_spots
 
 __all__ = [
     "AGENT_MODULE",
@@ -54,6 +55,8 @@ __all__ = [
 
 AGENT_MODULE = Path(str(resources.files("uavdsl.runtime") / "asp" / "agent.lp"))
 """The agent's module; it extends the planner's domain modules (it never replaces them)."""
+TRANSFER_MODULE = Path(str(resources.files("uavdsl.runtime") / "asp" / "transfer.lp"))
+"""Transfers that did not complete on the unreliable network (``docs/network.md``)."""
 
 _OPTIONS = ("--parallel-mode=1", "--warn=none")
 _OPT_STRATEGY = "usc,k"
@@ -148,6 +151,11 @@ _GROUND_MARGIN = 6
 """Steps ground beyond the furthest step the agent needs (its current plan's end, now + 1)."""
 
 
+def _lossy(mission: Mission) -> bool:
+    """Whether transfers may not complete on the mission's network (``transfer.lp``)."""
+    return mission.network.declared and not mission.network.ideal
+
+
 def _steps(first: int, last: int) -> list[tuple[str, Sequence[clingo.Symbol]]]:
     parts: list[tuple[str, Sequence[clingo.Symbol]]] = []
     for t in range(first, last + 1):
@@ -204,7 +212,7 @@ class Reasoner:
         need, e.g. the mission plan's length) plus a margin; :meth:`ensure` extends it."""
         self.calls: list[CallStats] = []
         self._base = self._instance(mission, uav, mission_plan)
-        self._modules = (*strategy_modules("aware", planner=False), AGENT_MODULE)
+        self._modules = (*strategy_modules("aware", planner=False), AGENT_MODULE, TRANSFER_MODULE)
         self._parts: list[tuple[str, str, str, int]] = []
         """History parts in order: (name, facts, rule part, step)."""
         self._observed: set[int] = set()
@@ -239,6 +247,9 @@ class Reasoner:
             _fact("me", name_term(uav)),
         ]
         lines.append(_fact("horizon", _num(mission.horizon)))
+        if _lossy(mission):
+            lines.append("lossy_network.")  # transfer.lp: transfers may not complete
+            lines.extend(_fact("lossy_spot", point_term(p)) for p in lossy_spots(mission))
         for v in mission.uavs:
             if v == uav:
                 continue
@@ -372,6 +383,9 @@ class Reasoner:
             want[clingo.Function("goal_check", [_num(now)])] = True
         if planning:
             want[_PLANNING] = True
+            if _lossy(self.mission):  # transfer.lp: plan to deliver over short links
+                for s in range(now + 1, self.bound + 1):
+                    want[clingo.Function("ahead", [_num(s)])] = True
         for s in self._observed - self._ignored:
             if heed_now or s != now:
                 want[clingo.Function("heed", [_num(s)])] = True
@@ -536,7 +550,14 @@ class Reasoner:
         for sym in r.symbols:
             if sym.match("o", 2):
                 action, step = sym.arguments
-                if action.name in ("break", "repair", "aborted", "unpredictable", "block"):
+                if action.name in (
+                    "break",
+                    "repair",
+                    "aborted",
+                    "unpredictable",
+                    "block",
+                    "lost_transfer",
+                ):
                     occurred.append((action, symbol_int(step)))
         occurred.sort(key=lambda o: (o[1], term_text(o[0])))
         hypotheses = tuple(Hypothesis(term_text(a), s) for a, s in occurred)

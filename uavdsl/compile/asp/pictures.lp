@@ -15,6 +15,11 @@
 
 #program base.
 
+% withheld(N,T,S): the sharing of S does not give N the picture of T. Never
+% derived in the planner; the agents' transfer.lp derives it from a transfer
+% that did not complete on the unreliable network.
+#defined withheld/3.
+
 % The radio nodes hold pictures: the base, the relays and the UAVs.
 node(N) :- base(N).
 node(N) :- relay(N).
@@ -36,7 +41,7 @@ own(U,T,t) :- uav(U), h(at(U,L),t), target_at(T,L).
 pool_owns(P,T,t) :- pool(N,P,t), own(N,T,t).
 pool_has(P,T,t) :- share(P,Q,t), pool_owns(Q,T,t).
 h(has(N,T),t) :- own(N,T,t).
-h(has(N,T),t) :- pool(N,P,t), pool_has(P,T,t).
+h(has(N,T),t) :- pool(N,P,t), pool_has(P,T,t), not withheld(N,T,t).
 
 % The metrics.
 % held(T,S): some UAV holds a picture of T; taken(T,S): the first such step.

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from uavdsl.model import Mission, NetworkSettings, Point, squared_distance
 from uavdsl.world.network import linked_pairs
 
-__all__ = ["UNLIMITED", "Link", "Channel", "loss_probability"]
+__all__ = ["UNLIMITED", "LOSSY", "Link", "Channel", "loss_probability", "lossy_spots"]
 
 UNLIMITED = 1 << 62
 """The capacity of a link when the bandwidth is unlimited (never reached in one step)."""
@@ -68,3 +68,27 @@ class Channel:
                 self.capacity[(x, y)] = band
         for ns in self.neighbours.values():
             ns.sort(key=order.__getitem__)
+
+
+LOSSY = 0.5
+"""A link that loses at least this share of its messages is *lossy* for the agents' planning."""
+
+
+def lossy_spots(mission: Mission, threshold: float = LOSSY) -> tuple[Point, ...]:
+    """Locations within radio range of the base whose link to it is lossy (sorted).
+
+    The agents plan as if they could not deliver their pictures to the base from
+    these (``asp/transfer.lp``), so that one that saw a transfer fail moves
+    closer. Empty when even a link of length 0 is lossy: then no place is better.
+    """
+    settings = mission.network
+    r = mission.radio_range
+    if loss_probability(settings, 0.0, r) >= threshold:
+        return ()
+    here = mission.position[mission.base]
+    spots = []
+    for p in mission.locations:
+        d2 = squared_distance(p, here)
+        if d2 <= r * r and loss_probability(settings, math.sqrt(d2), r) >= threshold:
+            spots.append(p)
+    return tuple(spots)

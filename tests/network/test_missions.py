@@ -1,0 +1,72 @@
+"""The bundled network missions: what the network does and how the agents deal with it.
+
+One mission per phenomenon of spec section 8, each against blind execution
+(``--no-replan``) on the same seed.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import pytest
+
+from tests.runtime.conftest import bundled
+from uavdsl.runtime.simulation import simulate
+
+
+@cache
+def _run(name: str, replan: bool, seed: int = 0):
+    m, plan = bundled(name)
+    return simulate(m, plan, replan=replan, seed=seed)
+
+
+def _hypotheses(report) -> set[str]:
+    return {h for a in report.agents.values() for e in a.explanations for h in e.hypotheses}
+
+
+def _actions(report) -> set[str]:
+    return {h.split("(")[0] for h in _hypotheses(report)}
+
+
+def test_lossy_link_the_agent_explains_the_lost_picture_and_moves_closer() -> None:
+    agents, blind = _run("net_lossy_link", True), _run("net_lossy_link", False)
+    assert "lost_transfer(hb,t2)" in _hypotheses(agents)
+    assert _actions(agents) == {"lost_transfer"}
+    # The plan ends at (6, 0), at the full radio range; the agent delivers from (3, 0).
+    assert agents.steps[-1].uavs["u1"].at == (3, 0)
+    assert blind.steps[-1].uavs["u1"].at == (6, 0)
+    assert agents.success and blind.success
+    assert agents.metrics.length < blind.metrics.length
+    assert agents.network.pictures.lost < blind.network.pictures.lost
+
+
+def test_relay_chain_the_agents_wait_for_the_chain_and_blame_only_transfers() -> None:
+    agents, blind = _run("net_relay_chain", True), _run("net_relay_chain", False)
+    assert agents.success and blind.success
+    assert agents.metrics.length > agents.predicted.length  # 3 messages per picture, 1 per step
+    assert _actions(agents) == {"lost_transfer"}
+    # Nothing is lost: the pictures wait for capacity in the relays, which no
+    # UAV can hurry, so replanning cannot beat blind execution here.
+    assert agents.network.pictures.lost == 0
+    assert agents.metrics == blind.metrics
+
+
+@pytest.mark.parametrize("replan", [True, False])
+def test_traffic_mission_priority_beats_fifo(replan: bool) -> None:
+    first, fifo = _run("net_traffic_mission", replan), _run("net_traffic_fifo", replan)
+    assert first.success and fifo.success
+    assert first.metrics.length < fifo.metrics.length
+    assert first.metrics.staleness < fifo.metrics.staleness
+    assert fifo.network.max_queue > first.network.max_queue
+
+
+def test_traffic_the_agents_explain_the_waiting_pictures_as_lost_transfers() -> None:
+    fifo = _run("net_traffic_fifo", True)
+    assert _actions(fifo) == {"lost_transfer"}
+    assert fifo.metrics == _run("net_traffic_fifo", False).metrics
+
+
+def test_a_network_mission_gives_the_same_report_twice() -> None:
+    m, plan = bundled("net_lossy_link")
+    again = simulate(m, plan, seed=0)
+    assert again.to_dict() == _run("net_lossy_link", True).to_dict()
