@@ -26,7 +26,8 @@ def network_step_lines(step: NetworkStep | None) -> list[str]:
         return []
     parts = []
     if p.sent:
-        parts.append(f"{p.sent} picture messages sent" + (f", {p.lost} lost" if p.lost else ""))
+        noun = "message" if p.sent == 1 else "messages"
+        parts.append(f"{p.sent} picture {noun} sent" + (f", {p.lost} lost" if p.lost else ""))
     if b.sent:
         parts.append(f"{b.sent} background sent" + (f", {b.lost} lost" if b.lost else ""))
     if b.dropped:
@@ -58,7 +59,8 @@ def network_summary_lines(summary: NetworkSummary | None) -> list[str]:
     ]
     if summary.max_queue:
         lines.append(
-            f"  largest queue: {summary.max_queue} messages at {summary.max_queue_node} "
+            f"  largest queue: {summary.max_queue} "
+            f"message{'' if summary.max_queue == 1 else 's'} at {summary.max_queue_node} "
             f"(step {summary.max_queue_step})"
         )
     else:

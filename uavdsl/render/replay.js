@@ -107,14 +107,44 @@
       if (intent.length > 1) { dynamic.appendChild(polyline("intent", intent, layout.colours[u], k, n)); }
       if (trail.length > 1) { dynamic.appendChild(polyline("trail", trail, layout.colours[u], k, n)); }
     });
+    /* The unreliable network (docs/network.md): a link's width grows with the
+       messages it carried at this step (both directions), red when some were
+       lost; each node's queue is written next to it as "q N". */
+    var net = rec.network;
+    var carried = {};
+    if (net) {
+      net.loads.forEach(function (l) {
+        var key = [l[0], l[1]].sort().join(" ");
+        var c = carried[key] || (carried[key] = { sent: 0, lost: 0 });
+        c.sent += l[2];
+        c.lost += l[3];
+      });
+    }
     rec.links.forEach(function (pair) {
       var a = nodePx(pair[0], s);
       var b = nodePx(pair[1], s);
-      dynamic.appendChild(svgEl("line", {
-        "class": "link", "data-link": pair[0] + " " + pair[1],
+      var c = carried[pair[0] + " " + pair[1]] || { sent: 0, lost: 0 };
+      var attrs = {
+        "class": "link" + (c.sent ? " loaded" : "") + (c.lost ? " lossy" : ""),
+        "data-link": pair[0] + " " + pair[1],
         x1: fmt(a[0]), y1: fmt(a[1]), x2: fmt(b[0]), y2: fmt(b[1])
-      }));
+      };
+      if (net) {
+        attrs["data-sent"] = c.sent;
+        attrs["data-lost"] = c.lost;
+        attrs["stroke-width"] = fmt(1.6 + 1.4 * Math.log(1 + c.sent) / Math.LN2);
+      }
+      dynamic.appendChild(svgEl("line", attrs));
     });
+    if (net) {
+      Object.keys(net.queues).forEach(function (name) {
+        var q = svgEl("text", {
+          "class": "queue", "data-node": name, "data-queue": net.queues[name],
+          x: fmt(nodePx(name, s)[0] + 6), y: fmt(nodePx(name, s)[1] - 6)
+        }, "q " + net.queues[name]);
+        dynamic.appendChild(q);
+      });
+    }
     Object.keys(layout.nodes).forEach(function (name) {
       if (down[name]) {
         var p = layout.nodes[name];
@@ -197,6 +227,26 @@
       }
     });
     if (!holders.children.length) { row(holders, ["nobody holds a picture yet"]); }
+
+    var netBox = document.getElementById("network-status");
+    if (netBox) {
+      netBox.textContent = "";
+      var nrec = rec.network;
+      if (!nrec) {
+        netBox.appendChild(htmlEl("div", { "class": "muted" }, "ideal network: nothing is lost or queued"));
+      } else {
+        var ntable = htmlEl("table", { id: "network-table" });
+        row(ntable, ["this step", "sent", "lost", "delivered"]);
+        ["pictures", "background"].forEach(function (kind) {
+          var k = nrec[kind];
+          row(ntable, [kind, String(k.sent), String(k.lost), String(k.delivered)], "net-" + kind);
+        });
+        netBox.appendChild(ntable);
+        var qs = Object.keys(nrec.queues).map(function (n) { return n + " " + nrec.queues[n]; });
+        netBox.appendChild(htmlEl("div", { id: "network-queues", "data-count": qs.length },
+          "queues: " + (qs.length ? qs.join(", ") : "all empty")));
+      }
+    }
 
     var events = document.getElementById("step-events");
     events.textContent = "";

@@ -126,6 +126,8 @@ def _header(obj: Any) -> dict[str, Any]:
     for key in ("horizon", "radio_range", "move_range", "sensing_range"):
         value = obj.get(key)
         header[key] = value if isinstance(value, int) and not isinstance(value, bool) else None
+    network = obj.get("network")
+    header["network"] = dict(network) if isinstance(network, dict) else None
     plan = obj.get("plan") or {}
     if not isinstance(plan, dict):
         raise _Bad("header: 'plan' maps each UAV to its path")
@@ -197,7 +199,47 @@ def _step(obj: Any, expected: int) -> dict[str, Any]:
         "events": _events(obj.get("events", []), where),
         "refused": _strings(obj.get("refused", []), where + " refused"),
         "agents": _agents(obj.get("agents", {}), where),
+        "network": _network(obj.get("network"), where),
     }
+
+
+_COUNTERS = ("offered", "sent", "lost", "delivered", "dropped")
+
+
+def _count(value: Any, where: str) -> int:
+    if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+        raise _Bad(f"{where}: expected a count (an integer >= 0), got {value!r:.60}")
+    return value
+
+
+def _network(value: Any, where: str) -> dict[str, Any] | None:
+    """A step's ``network`` member (the unreliable network's trace), or ``None``."""
+    if value is None:
+        return None
+    where += " network"
+    if not isinstance(value, dict):
+        raise _Bad(f"{where}: expected an object")
+    loads = []
+    for load in value.get("loads") or []:
+        if not (isinstance(load, list) and len(load) == 4):
+            raise _Bad(f"{where} loads: a load is [sender, receiver, sent, lost]")
+        sender, receiver, sent, lost = load
+        if not (isinstance(sender, str) and isinstance(receiver, str)):
+            raise _Bad(f"{where} loads: a load starts with two node names")
+        loads.append([sender, receiver, _count(sent, where), _count(lost, where)])
+    queues = value.get("queues") or {}
+    if not isinstance(queues, dict):
+        raise _Bad(f"{where}: 'queues' maps nodes to message counts")
+    out: dict[str, Any] = {
+        "loads": loads,
+        "queues": {str(n): _count(q, where + " queues") for n, q in sorted(queues.items())},
+    }
+    for kind in ("pictures", "background"):
+        counters = value.get(kind) or {}
+        if not isinstance(counters, dict):
+            raise _Bad(f"{where}: '{kind}' is an object of counters")
+        out[kind] = {c: _count(counters.get(c, 0), f"{where} {kind}") for c in _COUNTERS}
+    return out
 
 
 def _blocked(value: Any, where: str) -> list[list[list[int]]]:
