@@ -38,7 +38,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from uavdsl.model import Mission, Point
-from uavdsl.runtime.radio.channel import Channel
+from uavdsl.runtime.radio.channel import Channel, Radio
 from uavdsl.runtime.radio.flows import Routes
 from uavdsl.runtime.radio.queues import BackgroundBatch, PictureEntry, discipline
 from uavdsl.runtime.radio.trace import (
@@ -78,6 +78,7 @@ class UnreliableNetwork:
         self.full = (1 << self.size) - 1
         self.discipline = discipline(net.priority)
         self._contact = AwareNetwork(mission)
+        self._radio = Radio(mission)
         self._order = {n: i for i, n in enumerate(mission.radio_nodes)}
         self._index = {t: i for i, t in enumerate(mission.targets)}
         self._masks: dict[str, dict[str, int]] = {n: {} for n in mission.radio_nodes}
@@ -114,7 +115,7 @@ class UnreliableNetwork:
                 if t not in self._taken:
                     self._taken[t] = step
                     offered_pictures += self.size
-        channel = Channel(mission, uav_locations, up)
+        channel = self._radio.channel(uav_locations, up)
         groups = self._contact.contact_groups(uav_locations, up)
         routes = Routes(channel.neighbours)
         base = mission.base
@@ -167,6 +168,7 @@ class UnreliableNetwork:
         key = self.discipline.key
         index, taken = self._index, self._taken
         cap, loss, neighbours = channel.capacity, channel.loss, channel.neighbours
+        next_hop = routes.next_hop
         failed: dict[tuple[str, str, str], int] = {}
         load: dict[tuple[str, str], list[int]] = {}
         completed: dict[str, set[str]] = {}
@@ -180,7 +182,12 @@ class UnreliableNetwork:
             received: set[str] = set()
             for a in active:
                 mine = snapshot[a]
-                waiting = [q for q in queues[a] if q.count and q.ready <= step and q.arrival < now]
+                by_hop: dict[str, list[BackgroundBatch]] = {}
+                for q in queues[a]:
+                    if q.count and q.ready <= step and q.arrival < now:
+                        hop = next_hop(a, q.destination)
+                        if hop is not None:
+                            by_hop.setdefault(hop, []).append(q)
                 for b in neighbours[a]:
                     c = cap[(a, b)]
                     if c <= 0:
@@ -194,8 +201,8 @@ class UnreliableNetwork:
                                 t, index[t], arrival[a][t], taken.get(t, step), t in at_base
                             )
                             entries.append((key(e), e, want))
-                    for q in waiting:
-                        if q.count and routes.next_hop(a, q.destination) == b:
+                    for q in by_hop.get(b, ()):
+                        if q.count:
                             entries.append((key(q), q, 0))
                     if not entries:
                         continue
