@@ -70,3 +70,18 @@ def test_a_network_mission_gives_the_same_report_twice() -> None:
     m, plan = bundled("net_lossy_link")
     again = simulate(m, plan, seed=0)
     assert again.to_dict() == _run("net_lossy_link", True).to_dict()
+
+
+def test_the_readme_command_shows_what_the_readme_says() -> None:
+    from pathlib import Path
+
+    readme = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
+    assert "missions/net_traffic_$p.mission" in readme
+    first, fifo = _run("net_traffic_mission", True), _run("net_traffic_fifo", True)
+    said = (
+        f"With `mission` the base has both pictures at step {first.metrics.length} "
+        f"(total staleness {first.metrics.staleness}); with\n`fifo` they wait behind the "
+        f"background messages until step {fifo.metrics.length} (staleness "
+        f"{fifo.metrics.staleness})."
+    )
+    assert said in readme
