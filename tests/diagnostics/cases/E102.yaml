@@ -31,6 +31,17 @@ fails:
       uav u1 at hb
       link t1 -- w7
     expect: ["6:13", "8:12"]
+  - name: an unknown node in a flow
+    mission: |
+      mission m
+      radio range 7
+      move range 3
+      base hb at (0, 0)
+      relay r1 at (0, 6)
+      target t1 at (3, 0)
+      uav u1 at hb
+      traffic r2 -> hb rate 1
+    expect: ["8:9"]
 passes:
   - name: a name may be used before its declaration
     mission: |

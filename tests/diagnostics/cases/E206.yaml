@@ -36,6 +36,20 @@ fails:
       other.mission: |
         mission other
     expect: ["other.mission:1:1"]
+  - name: a network setting given twice
+    mission: |
+      mission m
+      radio range 7
+      move range 3
+      base hb at (0, 0)
+      relay r1 at (0, 6)
+      target t1 at (3, 0)
+      uav u1 at hb
+      network bandwidth 2
+      network bandwidth 3
+      picture size 2
+      picture size 2
+    expect: ["9:1", "11:1"]
 passes:
   - name: each singleton once
     mission: |

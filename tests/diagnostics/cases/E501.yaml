@@ -22,6 +22,18 @@ fails:
       uav u1 at hb
       at step 51: abort u1
     expect: ["7:9"]
+  - name: a flow interval beyond the horizon
+    mission: |
+      mission m
+      radio range 7
+      move range 3
+      base hb at (0, 0)
+      relay r1 at (0, 6)
+      target t1 at (3, 0)
+      uav u1 at hb
+      horizon 10
+      traffic r1 -> hb rate 1 from step 2 to step 11
+    expect: ["9:45"]
 passes:
   - name: events at step 0 and at the horizon
     mission: |

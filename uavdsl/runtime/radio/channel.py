@@ -11,11 +11,10 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
 
 from uavdsl.model import Mission, NetworkSettings, Point, squared_distance
 
-__all__ = ["UNLIMITED", "LOSSY", "Link", "Channel", "Radio", "loss_probability", "lossy_spots"]
+__all__ = ["UNLIMITED", "LOSSY", "Channel", "Radio", "loss_probability", "lossy_spots"]
 
 UNLIMITED = 1 << 62
 """The capacity of a link when the bandwidth is unlimited (never reached in one step)."""
@@ -28,16 +27,6 @@ def loss_probability(settings: NetworkSettings, length: float, radio_range: int)
     return min(max((near + (far - near) * share) / 100.0, 0.0), 1.0)
 
 
-@dataclass(frozen=True)
-class Link:
-    """One radio link, both directions: ``a`` before ``b`` in the mission's radio-node order."""
-
-    a: str
-    b: str
-    length: float
-    loss: float
-
-
 class Channel:
     """The links of one step and what is left of each direction's capacity.
 
@@ -47,13 +36,11 @@ class Channel:
 
     def __init__(self, pairs, lengths, loss_of, band: int, order: dict[str, int]) -> None:
         self.pairs: tuple[tuple[str, str], ...] = pairs
-        self.links: list[Link] = []
         self.neighbours: dict[str, list[str]] = {}
         self.loss: dict[tuple[str, str], float] = {}
         self.capacity: dict[tuple[str, str], int] = {}
         for (a, b), length in zip(pairs, lengths, strict=True):
             p = loss_of(length)
-            self.links.append(Link(a, b, length, p))
             self.neighbours.setdefault(a, []).append(b)
             self.neighbours.setdefault(b, []).append(a)
             self.loss[(a, b)] = self.loss[(b, a)] = p
