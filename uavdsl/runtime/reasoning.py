@@ -231,6 +231,8 @@ class Reasoner:
         self.witnessed = 0
         """Reality checks answered by the last model, without a solver call."""
         self._explained_at = self.horizon
+        self._base_seen = -1
+        """The last step at which the agent observed the base's pictures (in contact with it)."""
         self._ctl: clingo.Control | None = None
         self.ground_seconds = 0.0
         if reuse:
@@ -317,6 +319,8 @@ class Reasoner:
         ]
         self._extend(f"obs_{s}", "\n".join(facts) + "\n", "observed", s)
         self._observed.add(s)
+        if observation.base_pictures is not None:
+            self._base_seen = s  # transfer.lp: custody of pictures after this step
         self._literals[s] = literals
         return literals
 
@@ -386,6 +390,10 @@ class Reasoner:
             if _lossy(self.mission):  # transfer.lp: plan to deliver over short links
                 for s in range(now + 1, self.bound + 1):
                     want[clingo.Function("ahead", [_num(s)])] = True
+        if (planning or goal) and _lossy(self.mission):
+            # transfer.lp: the agent keeps custody of its pictures until it sees the base
+            for s in range(self._base_seen + 1, self.bound + 1):
+                want[clingo.Function("custody", [_num(s)])] = True
         for s in self._observed - self._ignored:
             if heed_now or s != now:
                 want[clingo.Function("heed", [_num(s)])] = True

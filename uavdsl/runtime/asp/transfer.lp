@@ -53,6 +53,17 @@ withheld(N,T,t) :- o(lost_transfer(N,T),t-1).
 #defined lossy_spot/1.
 withheld(B,T,t) :- ahead(t), base(B), me(U), h(at(U,L),t), lossy_spot(L), h(has(U,T),t).
 
+% Custody (as in delay-tolerant networking): a picture handed to another node
+% over an unreliable network may never have arrived, so the agent does not
+% count on others to deliver the pictures it holds. When it asks whether the
+% goal is achieved, and when it plans, then at every step after it last saw
+% the base's pictures (custody(S), switched on by reasoning.py) the base gets
+% the agent's pictures only while the agent itself is in contact with it.
+% Without this, an agent that handed its last picture to a UAV whose transfer
+% failed would believe the mission done and stay where it is.
+#external custody(t).
+withheld(B,T,t) :- custody(t), base(B), me(U), h(has(U,T),t), not h(in_contact(U,B),t).
+
 % A transfer can only fail where one would have happened: N did not own T
 % already (nodes never lose pictures, and a UAV's own pictures need no link).
 :- o(lost_transfer(N,T),t-1), own(N,T,t).
