@@ -50,11 +50,12 @@ def test_a_case_slip_in_a_keyword_suggests_the_keyword():
 
 
 def test_a_decimal_coordinate_says_coordinates_are_integer_grid_units():
+    # The grammar reads decimals (for the geo statements), so `6.5` is one
+    # number where a whole one belongs: E010, with the help naming who may use it.
     (d,) = errors_of(HEAD + "relay r1 at (6.5, 0)\n")
-    assert d.code == "E018"
-    assert d.message == (
-        "unexpected `.` in a number: coordinates and ranges are integer grid units"
-    )
+    assert d.code == "E010"
+    assert d.message == "expected a whole number, found the decimal `6.5`"
+    assert "grid coordinates, ranges and steps are integers" in (d.help or "")
     assert (d.span.line, d.span.column) == (6, 15)
 
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 from uavdsl.checks.events import event_issues
 from uavdsl.checks.geo import geo_lint
+from uavdsl.checks.network import network_lint
 from uavdsl.diagnostics import Diagnostic, Severity, Span
 from uavdsl.model import Mission, Point, squared_distance
 
@@ -208,6 +209,7 @@ def lint(mission: Mission) -> list[Diagnostic]:
     found += _unused_waypoints(mission, reachable)
     found += _idle_events(mission)
     found += geo_lint(mission)
+    found += network_lint(mission)
     return sorted(found, key=Diagnostic.sort_key)
 
 

@@ -22,6 +22,7 @@ from typing import TYPE_CHECKING, Protocol
 from uavdsl import limits
 from uavdsl.checks.events import event_issues
 from uavdsl.checks.geo import geo_reference
+from uavdsl.checks.network import check_network
 from uavdsl.diagnostics import Diagnostic, Span
 from uavdsl.grammar.ast import (
     OBJECTIVES,
@@ -213,6 +214,7 @@ class _Checker:
         events = self._events([s for s in stmts if isinstance(s, EventDecl)], horizon)
         geo, geo_diags = geo_reference(stmts)
         self.diags += geo_diags
+        network = check_network(self, stmts, horizon)
         if any(d.is_error for d in self.diags):
             return None
         assert mission_decl and radio and move and horizon
@@ -238,6 +240,7 @@ class _Checker:
             description=mission_decl.description,
             spans={n: d.name.span for n, d in self.decls.items()},
             geo=geo,
+            network=network,
         )
 
     # -- structure: E201, E206 -----------------------------------------------------

@@ -23,6 +23,7 @@ from uavdsl.cli.common import (
     load_plan,
     render_diagnostics,
 )
+from uavdsl.cli.network_text import network_step_lines, network_summary_lines
 from uavdsl.plan import Metrics
 from uavdsl.runtime.report import SimulationReport, trace_lines
 from uavdsl.runtime.simulation import DEFAULT_TIME_LIMIT, PlanMismatch, simulate
@@ -35,6 +36,11 @@ class OutputFormat(enum.StrEnum):
     TEXT = "text"
     JSON = "json"
     YAML = "yaml"
+
+
+class NetworkChoice(enum.StrEnum):
+    IDEAL = "ideal"
+    UNRELIABLE = "unreliable"
 
 
 class Strategy(enum.StrEnum):
@@ -101,6 +107,10 @@ def _story_text(report: SimulationReport, verbose: bool) -> list[str]:
     def close() -> None:
         if verbose and block is not None:
             lines.extend(_calls_at(report, *block))
+            for rec in report.steps[block[0] : block[1] + 1]:
+                lines.extend(
+                    f"  step {rec.step} {text.strip()}" for text in network_step_lines(rec.network)
+                )
 
     for line in report_story(report):
         if line.kind in ("step", "quiet"):
@@ -159,6 +169,7 @@ def format_report_text(
                     f"{len(a.calls)} reasoning calls"
                     + ("" if a.done_at is None else f", done at step {a.done_at}")
                 )
+    lines.extend(network_summary_lines(report.network))
     rows = [("length", "length", None), ("total staleness", "staleness", None)]
     rows += [(f"{t} taken/received", "target", t) for t in mission.targets]
     table = [["metrics", "plan (predicted)", "simulation (real)"]]
@@ -219,6 +230,14 @@ def simulate_command(
     quiet: Annotated[
         bool, typer.Option("--quiet", "-q", help="Print the outcome only (text format).")
     ] = False,
+    network: Annotated[
+        NetworkChoice | None,
+        typer.Option(
+            "--network",
+            help="The simulated network (default: unreliable when the mission has network "
+            "statements, else ideal; docs/network.md).",
+        ),
+    ] = None,
 ) -> None:
     """Simulate a mission: agents observe, explain surprises and replan (docs/agents.md)."""
     try:
@@ -232,7 +251,12 @@ def simulate_command(
                 plan = plan_mission(mission, strategy.value).plan
             except NoPlan as exc:
                 raise CannotRun(f"{mission_file}: no initial plan: {exc.message}") from None
-        report = simulate(mission, plan, replan=not no_replan, seed=seed, time_limit=time_limit)
+        from uavdsl.runtime.network import network_for
+
+        radio = network_for(mission, seed, None if network is None else network.value)
+        report = simulate(
+            mission, plan, replan=not no_replan, seed=seed, time_limit=time_limit, network=radio
+        )
     except CannotRun as exc:
         exit_cannot_run(exc)
     except PlanMismatch as exc:

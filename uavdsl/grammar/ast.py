@@ -36,6 +36,13 @@ __all__ = [
     "AltitudeDecl",
     "StepDurationDecl",
     "GEO_STATEMENTS",
+    "Percent",
+    "BandwidthDecl",
+    "LossDecl",
+    "PriorityDecl",
+    "PictureSizeDecl",
+    "TrafficDecl",
+    "NETWORK_STATEMENTS",
     "Statement",
     "MissionFile",
     "OBJECT_KINDS",
@@ -239,6 +246,75 @@ GEO_STATEMENTS = (OriginDecl, CellDecl, AltitudeDecl, StepDurationDecl)
 """The statements that place the grid on Earth; a mission without them means what it did."""
 
 
+# -- the unreliable network (spec section 8) -----------------------------------------
+
+
+@dataclass(frozen=True)
+class Percent:
+    """A percentage ``A%`` or ``A.B%``: a :class:`Real` and the ``%`` sign after it.
+
+    ``spaced`` is true when white space separates the number from its sign
+    (``5 %``), which the checks refuse.
+    """
+
+    number: Real
+    spaced: bool
+    span: Span
+
+    @property
+    def value(self) -> float:
+        return self.number.value
+
+
+@dataclass(frozen=True)
+class BandwidthDecl:
+    """``network bandwidth N``: messages per link, per direction, per step."""
+
+    value: Number
+    span: Span
+
+
+@dataclass(frozen=True)
+class LossDecl:
+    """``network loss A% to B%``: loss linear in a link's length, A% at 0, B% at the radio range."""
+
+    near: Percent
+    far: Percent
+    span: Span
+
+
+@dataclass(frozen=True)
+class PriorityDecl:
+    """``network priority mission|fifo``: the queue discipline of every node."""
+
+    discipline: Name
+    span: Span
+
+
+@dataclass(frozen=True)
+class PictureSizeDecl:
+    """``picture size N``: messages per picture."""
+
+    value: Number
+    span: Span
+
+
+@dataclass(frozen=True)
+class TrafficDecl:
+    """``traffic A -> B rate R [from step N to step M]``: a background flow."""
+
+    source: Name
+    destination: Name
+    rate: Number
+    start: Number | None
+    end: Number | None
+    span: Span
+
+
+NETWORK_STATEMENTS = (BandwidthDecl, LossDecl, PriorityDecl, PictureSizeDecl, TrafficDecl)
+"""The statements that make ``simulate`` use the unreliable network (spec section 8)."""
+
+
 Statement = (
     MissionDecl
     | RangeDecl
@@ -255,6 +331,11 @@ Statement = (
     | CellDecl
     | AltitudeDecl
     | StepDurationDecl
+    | BandwidthDecl
+    | LossDecl
+    | PriorityDecl
+    | PictureSizeDecl
+    | TrafficDecl
 )
 
 

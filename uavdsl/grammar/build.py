@@ -52,6 +52,10 @@ class _Text:
 _ESCAPE = re.compile(r"\\([\\\"])")
 
 
+def _token_span(token: Token) -> Span:
+    return Span("", token.line, token.column, token.end_line, token.end_column)
+
+
 def unquote(literal: str) -> str:
     r"""The text of a string literal: ``\"`` and ``\\`` are the only escapes."""
     return _ESCAPE.sub(r"\1", literal[1:-1])
@@ -199,6 +203,49 @@ class AstBuilder:
             float(fraction.value),
             fraction.value,
             Span(self.path, s.line, s.column, fraction.end_line, fraction.end_column),
+        )
+
+    # The unreliable network (spec section 8).
+
+    def bandwidth_decl(self, children: list) -> ast.BandwidthDecl:
+        keyword, _, value = children
+        return ast.BandwidthDecl(value, self._span(keyword, value.span))
+
+    def loss_decl(self, children: list) -> ast.LossDecl:
+        keyword, _, near, _, far = children
+        return ast.LossDecl(near, far, self._span(keyword, far.span))
+
+    def priority_decl(self, children: list) -> ast.PriorityDecl:
+        keyword, _, name = children
+        return ast.PriorityDecl(name, self._span(keyword, name.span))
+
+    def priority_name(self, children: list) -> ast.Name:
+        (word,) = children
+        return word if isinstance(word, ast.Name) else self.NAME(word)
+
+    def picture_decl(self, children: list) -> ast.PictureSizeDecl:
+        keyword, _, value = children
+        return ast.PictureSizeDecl(value, self._span(keyword, value.span))
+
+    def traffic_decl(self, children: list) -> ast.TrafficDecl:
+        keyword, source, _, destination, _, rate, window = children
+        start, end = window if window is not None else (None, None)
+        last = end.span if end is not None else rate.span
+        return ast.TrafficDecl(source, destination, rate, start, end, self._span(keyword, last))
+
+    def traffic_window(self, children: list) -> tuple[ast.Number, ast.Number]:
+        _, _, start, _, _, end = children
+        return (start, end)
+
+    def percent(self, children: list) -> ast.Percent:
+        number, sign = children
+        sign_span = _token_span(sign)
+        first = number.span
+        spaced = (first.end_line, first.end_column) != (sign_span.line, sign_span.column)
+        return ast.Percent(
+            number,
+            spaced,
+            Span(self.path, first.line, first.column, sign.end_line, sign.end_column),
         )
 
     # Shared pieces.

@@ -57,6 +57,9 @@ SYNTAX_TEMPLATES: dict[str, str] = {
     "cell": "cell N m",
     "altitude": "altitude N m",
     "step": "step duration N s",
+    "network": "network bandwidth N | network loss A% to B% | network priority mission|fifo",
+    "picture": "picture size N",
+    "traffic": "traffic NAME -> NAME rate N [from step N to step M]",
 }
 """The shape of each statement, by its first word (events: by their action word)."""
 

@@ -72,6 +72,9 @@ STATEMENT_KEYWORDS = (
     "cell",
     "altitude",
     "step",
+    "network",
+    "picture",
+    "traffic",
 )
 """The words that can start a statement, used to suggest a fix for an unknown one."""
 

@@ -32,17 +32,17 @@ fails:
     relay r1 at (0, - 6)
   expect:
   - '7:17'
-- name: a decimal coordinate
+- name: a sign after the decimal point of a percentage
   mission: |
     mission m
     radio range 7
     move range 3
     base hb at (0, 0)
+    relay r1 at (0, 6)
     target t1 at (3, 0)
     uav u1 at hb
-    relay r1 at (6.5, 0)
-  expect:
-  - '7:15'
+    network loss 5% to 4.-5%
+  expect: ['8:21']
 passes:
 - name: negative coordinates
   mission: |
