@@ -33,7 +33,14 @@ from types import MappingProxyType
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Plan
 from uavdsl.runtime.observation import Observation, literal_text
-from uavdsl.runtime.reasoning import CallStats, Explanation, PlanOutcome, Reasoner
+from uavdsl.runtime.reasoning import (
+    CONFLICT_BUDGET,
+    SAFETY_NET_SECONDS,
+    CallStats,
+    Explanation,
+    PlanOutcome,
+    Reasoner,
+)
 from uavdsl.runtime.routes import shortest_path
 
 __all__ = [
@@ -163,8 +170,16 @@ class AgentReport:
             "plans": [p.to_dict() for p in self.plans],
             "notes": [{"step": s, "note": n} for s, n in self.notes],
             "done_at": self.done_at,
-            "timeouts": sum(1 for c in self.calls if c.status.startswith("timeout")),
+            "timeouts": sum(1 for c in self.calls if c.stopped_by == "wall-clock"),
+            "budget_hits": sum(1 for c in self.calls if c.stopped_by == "budget"),
+            "budget_steps": sorted({c.step for c in self.calls if c.stopped_by == "budget"}),
+            "timeout_steps": sorted({c.step for c in self.calls if c.stopped_by == "wall-clock"}),
         }
+
+    @property
+    def reproducible(self) -> bool:
+        """No reasoning call of this agent was stopped by the wall-clock safety net."""
+        return all(c.stopped_by != "wall-clock" for c in self.calls)
 
 
 class BlindAgent:
@@ -190,9 +205,10 @@ class Agent:
         self,
         briefing: AgentBriefing,
         *,
-        time_limit: float = 1.0,
+        time_limit: float = SAFETY_NET_SECONDS,
         seed: int = 0,
         reuse: bool = True,
+        conflicts: int = CONFLICT_BUDGET,
     ) -> None:
         self.uav = briefing.uav
         self.mission = briefing.mission
@@ -204,6 +220,7 @@ class Agent:
             seed=seed,
             reuse=reuse,
             bound=_furthest(briefing),
+            conflicts=conflicts,
         )
         self._path: dict[int, Point] = dict(enumerate(briefing.mission_plan[briefing.uav]))
         self._explanations: list[ExplanationRecord] = []
@@ -248,16 +265,18 @@ class Agent:
         holds = r.plan_holds(n, future, self._goal_step)
         consistent: bool | None = True
         if holds is None:
-            notes.append("the reality check timed out; assuming nothing unexpected")
+            notes.append(f"the reality check {r.stop_reason}; assuming nothing unexpected")
         elif not holds:
             consistent = r.consistent(n)
             if consistent is None:
-                notes.append("the reality check timed out; replanning")
+                notes.append(f"the reality check {r.stop_reason}; replanning")
             elif consistent:
                 notes.append("the plan no longer reaches the goal in any model of the history")
             else:
                 unexpected = tuple(literal_text(lit, n) for lit in r.expected(n, literals))
                 explanation = r.explain(n)
+                if r.calls[-1].stopped_by is not None:
+                    notes.append(f"the diagnosis {r.stop_reason}")
                 if explanation is None:
                     r.ignore(n)
                     notes.append(f"no explanation found; observations of step {n} set aside")
@@ -290,6 +309,8 @@ class Agent:
         new_path: tuple[Point, ...] | None = None
         if holds is False:
             outcome = r.compute_plan(n)
+            if r.calls[-1].stopped_by is not None:
+                notes.append(f"the plan search {r.stop_reason}")
             replanned = True
             if outcome is None:
                 new_path = self._fallback(observation)

@@ -43,6 +43,8 @@ from uavdsl.runtime.observation import Fluent, Observation, ObservedLiteral
 
 __all__ = [
     "AGENT_MODULE",
+    "CONFLICT_BUDGET",
+    "SAFETY_NET_SECONDS",
     "CallStats",
     "Hypothesis",
     "Explanation",
@@ -56,11 +58,26 @@ AGENT_MODULE = Path(str(resources.files("uavdsl.runtime") / "asp" / "agent.lp"))
 """The agent's module; it extends the planner's domain modules (it never replaces them)."""
 
 _OPTIONS = ("--parallel-mode=1", "--warn=none")
+
+CONFLICT_BUDGET = 20_000
+"""Conflicts allowed to each reasoning call (clingo's solve limit): the deterministic bound.
+
+Measured on the bundled missions (``python bench/bench_agents.py --budgets``): no call
+needs more than about 1,100 conflicts (relay_failure's compute_plan), so a call that
+meets this budget is one the bundled missions never make. A call stopped by it ends
+the same way on every machine and under any load: its best answer so far is used,
+as after a wall-clock timeout, and the run stays reproducible."""
+
+SAFETY_NET_SECONDS = 30.0
+"""The default wall-clock limit per call: only a safety net behind the conflict budget.
+
+A call that hits it depends on the machine's speed and load, so the simulation
+reports the run as not reproducible (``SimulationReport.reproducible``)."""
 _OPT_STRATEGY = "usc,k"
 """Core-guided optimization: bounds of lexicographic objectives are proved from unsat cores,
 which measured several times faster than branch-and-bound on the paper mission."""
 
-Status = Literal["sat", "unsat", "optimum", "timeout", "timeout-model"]
+Status = Literal["sat", "unsat", "optimum", "budget", "budget-model", "timeout", "timeout-model"]
 
 
 @dataclass(frozen=True)
@@ -72,6 +89,18 @@ class CallStats:
     seconds: float
     status: str
     ground_seconds: float = 0.0
+    conflicts: int = 0
+    """Conflicts the solver met in this call (deterministic: the budget counts them)."""
+
+    @property
+    def stopped_by(self) -> str | None:
+        """``"budget"`` (the conflict budget, reproducible), ``"wall-clock"`` (the safety
+        net, not reproducible) or ``None`` when the call ran to its end."""
+        if self.status.startswith("budget"):
+            return "budget"
+        if self.status.startswith("timeout"):
+            return "wall-clock"
+        return None
 
 
 @dataclass(frozen=True)
@@ -166,7 +195,12 @@ class _Result:
 
     @property
     def has_model(self) -> bool:
-        return self.status in ("sat", "optimum", "timeout-model")
+        return self.status in ("sat", "optimum", "budget-model", "timeout-model")
+
+    @property
+    def stopped(self) -> bool:
+        """Stopped by the conflict budget or the wall-clock net before any answer."""
+        return self.status in ("budget", "timeout")
 
 
 def _delivers_all(result: _Result, mission: Mission) -> bool:
@@ -186,14 +220,16 @@ class Reasoner:
         uav: str,
         mission_plan: Mapping[str, Sequence[Point]],
         *,
-        time_limit: float = 1.0,
+        time_limit: float = SAFETY_NET_SECONDS,
         seed: int = 0,
         reuse: bool = True,
         bound: int | None = None,
+        conflicts: int = CONFLICT_BUDGET,
     ) -> None:
         self.mission = mission
         self.uav = uav
         self.time_limit = time_limit
+        self.conflicts = conflicts
         self.seed = seed
         self.reuse = reuse
         self.horizon = mission.horizon
@@ -385,10 +421,12 @@ class Reasoner:
         optimize: bool,
         *,
         assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
-        budget: float | None = None,
         record: bool = True,
     ) -> _Result:
-        """Switch the externals to ``want`` and solve within ``budget`` seconds."""
+        """Switch the externals to ``want`` and solve within the conflict budget.
+
+        The wall-clock limit (``time_limit``) is only the safety net behind the budget.
+        """
         t0 = time.perf_counter()
         ground = 0.0
         if self._ctl is not None:
@@ -408,12 +446,13 @@ class Reasoner:
         config.solve.opt_mode = "opt" if optimize else "ignore"  # type: ignore[union-attr]
         config.solver.opt_strategy = _OPT_STRATEGY  # type: ignore[union-attr]
         ctl.configuration.solve.models = 0 if optimize else 1  # type: ignore[union-attr]
+        config.solve.solve_limit = f"{self.conflicts},umax"  # type: ignore[union-attr]
         found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
 
         def on_model(model: clingo.Model) -> None:
             found.append((tuple(model.symbols(shown=True)), tuple(model.cost)))
 
-        limit = self.time_limit if budget is None else max(budget, 0.0)
+        limit = self.time_limit
         with ctl.solve(  # type: ignore[call-overload]
             on_model=on_model, async_=True, assumptions=list(assumptions)
         ) as handle:
@@ -421,21 +460,36 @@ class Reasoner:
             if not finished:
                 handle.cancel()
             result = handle.get()
+        conflicts = int(ctl.statistics["solving"]["solvers"]["conflicts"])
         if not finished:
             status: Status = "timeout-model" if found else "timeout"
+        elif result.unknown:
+            status = "budget-model" if found else "budget"
         elif result.unsatisfiable:
             status = "unsat"
         else:
             status = "optimum" if optimize else "sat"
         symbols, cost = found[-1] if found else ((), ())
         if record:
-            self.calls.append(CallStats(function, now, time.perf_counter() - t0, status, ground))
+            self.calls.append(
+                CallStats(function, now, time.perf_counter() - t0, status, ground, conflicts)
+            )
         return _Result(status, symbols, cost)
+
+    @property
+    def stop_reason(self) -> str:
+        """How the last call was stopped, in words (for the agents' notes)."""
+        last = self.calls[-1].stopped_by if self.calls else None
+        if last == "budget":
+            return f"hit its conflict budget ({self.conflicts})"
+        if last == "wall-clock":
+            return f"hit the wall-clock safety net of {self.time_limit:g} s"
+        return "ended"
 
     def consistent(self, now: int) -> bool | None:
         """Whether the history is explained by the accepted explanation; ``None`` on timeout."""
         r = self._solve("unexpected", now, self._externals(now), optimize=False)
-        if r.status == "timeout":
+        if r.stopped:
             return None
         if r.has_model:
             # A model in which the base still lacks a picture settles goal_achieved(now).
@@ -473,7 +527,7 @@ class Reasoner:
         r = self._solve(
             "unexpected", now, self._externals(now), optimize=False, assumptions=assumptions
         )
-        if r.status == "timeout":
+        if r.stopped:
             return None
         if r.has_model:
             self._counter_model = clingo.Function("unfinished", [_num(now)]) in r.symbols

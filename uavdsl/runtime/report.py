@@ -120,6 +120,11 @@ class SimulationReport:
     def success(self) -> bool:
         return self.metrics.success
 
+    @property
+    def reproducible(self) -> bool:
+        """No reasoning call was stopped by the wall-clock safety net (only by its budget)."""
+        return all(a.reproducible for a in self.agents.values())
+
     def to_dict(self) -> dict[str, Any]:
         """The JSON/YAML report of ``uavdsl simulate`` (``docs/agents.md``)."""
         return {
@@ -128,6 +133,7 @@ class SimulationReport:
             "seed": self.seed,
             "replan": self.replan,
             "success": self.success,
+            "reproducible": self.reproducible,
             "metrics": _metrics(self.metrics),
             "predicted": _metrics(self.predicted),
             "agents": {u: a.to_dict() for u, a in self.agents.items()},

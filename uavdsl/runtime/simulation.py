@@ -14,13 +14,17 @@ from uavdsl.model import Mission, Point
 from uavdsl.plan import Plan
 from uavdsl.runtime.agent import Agent, BlindAgent, Decision, brief
 from uavdsl.runtime.network import IdealNetwork, SimulatedNetwork
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET, SAFETY_NET_SECONDS
 from uavdsl.runtime.report import SimulationReport, StepRecord, UavRecord
 from uavdsl.runtime.truth import GroundTruth, WorldState
 
-__all__ = ["PlanMismatch", "DEFAULT_TIME_LIMIT", "simulate"]
+__all__ = ["PlanMismatch", "DEFAULT_TIME_LIMIT", "DEFAULT_CONFLICTS", "simulate"]
 
-DEFAULT_TIME_LIMIT = 1.0
-"""Seconds allowed to each reasoning call of an agent."""
+DEFAULT_TIME_LIMIT = SAFETY_NET_SECONDS
+"""Seconds allowed to each reasoning call of an agent: the safety net behind the budget."""
+
+DEFAULT_CONFLICTS = CONFLICT_BUDGET
+"""Conflicts allowed to each reasoning call: the deterministic budget."""
 
 
 class PlanMismatch(ValueError):
@@ -79,14 +83,18 @@ def simulate(
     time_limit: float = DEFAULT_TIME_LIMIT,
     network: SimulatedNetwork | None = None,
     reuse: bool = True,
+    conflicts: int = DEFAULT_CONFLICTS,
 ) -> SimulationReport:
     """Run ``plan`` in ``mission``'s real world with one agent per UAV.
 
     ``replan=False`` executes the plan blindly (no agent reasons). ``seed`` seeds
     the network layer and the solver; the same input gives the same report.
-    ``time_limit`` bounds every reasoning call; ``reuse=False`` re-grounds each
-    call from scratch (for the benchmark). Raises :class:`PlanMismatch` for a plan
-    that does not belong to the mission; never raises for a failed mission.
+    ``conflicts`` bounds every reasoning call deterministically (the solver's
+    conflicts); ``time_limit`` (seconds) is the safety net behind it, and a run in
+    which it fired is not reproducible (``SimulationReport.reproducible``);
+    ``reuse=False`` re-grounds each call from scratch (for the benchmark). Raises
+    :class:`PlanMismatch` for a plan that does not belong to the mission; never
+    raises for a failed mission.
     """
     _check_plan(mission, plan)
     world = GroundTruth(mission, network if network is not None else IdealNetwork(mission, seed))
@@ -94,7 +102,9 @@ def simulate(
     for u in mission.uavs:
         briefing = brief(mission, plan, u)
         if replan:
-            agents[u] = Agent(briefing, time_limit=time_limit, seed=seed, reuse=reuse)
+            agents[u] = Agent(
+                briefing, time_limit=time_limit, seed=seed, reuse=reuse, conflicts=conflicts
+            )
         else:
             agents[u] = BlindAgent(briefing)
     done: set[str] = set()

@@ -1,0 +1,66 @@
+"""Deterministic budgets: every reasoning call is bounded by a count of conflicts, and the
+wall-clock limit is only a safety net whose firing marks the run as not reproducible."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+from tests.runtime.conftest import bundled
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET
+from uavdsl.runtime.report import trace_lines
+from uavdsl.runtime.simulation import simulate
+
+_BUSY = "import time\nend = time.monotonic() + 120\nwhile time.monotonic() < end:\n    pass\n"
+"""A busy loop that ends by itself after two minutes, should the test not stop it."""
+
+
+def _bytes(report) -> str:
+    return json.dumps(report.to_dict(), sort_keys=True) + "".join(trace_lines(report))
+
+
+def test_the_same_mission_and_seed_give_the_same_bytes_idle_and_with_both_cores_busy():
+    mission, plan = bundled("uav_lost")
+    idle = simulate(mission, plan, seed=5)
+    busy = [subprocess.Popen([sys.executable, "-c", _BUSY]) for _ in range(2)]
+    try:
+        loaded = simulate(mission, plan, seed=5)
+    finally:
+        for proc in busy:
+            proc.kill()
+            proc.wait()
+    assert idle.reproducible and loaded.reproducible
+    assert _bytes(idle) == _bytes(loaded)
+
+
+def test_the_bundled_missions_never_hit_the_budget_and_every_call_counts_its_conflicts():
+    mission, plan = bundled("uav_divert")
+    report = simulate(mission, plan)
+    calls = [c for a in report.agents.values() for c in a.calls]
+    assert calls and all(c.stopped_by is None for c in calls)
+    assert max(c.conflicts for c in calls) < CONFLICT_BUDGET // 10
+    assert report.to_dict()["reproducible"] is True
+
+
+def test_a_tiny_budget_stops_calls_the_same_way_every_time_and_says_so():
+    mission, plan = bundled("uav_divert")
+    first = simulate(mission, plan, conflicts=1)
+    again = simulate(mission, plan, conflicts=1)
+    hits = [c for a in first.agents.values() for c in a.calls if c.stopped_by == "budget"]
+    assert hits, "a budget of one conflict stops some call"
+    assert first.reproducible, "a budget hit does not depend on the machine"
+    assert _bytes(first) == _bytes(again)
+    agents = first.to_dict()["agents"]
+    assert sum(a["budget_hits"] for a in agents.values()) == len(hits)
+    notes = [n["note"] for a in agents.values() for n in a["notes"]]
+    assert any("hit its conflict budget (1)" in n for n in notes)
+
+
+def test_a_wall_clock_net_that_fires_marks_the_run_as_not_reproducible():
+    mission, plan = bundled("uav_divert")
+    report = simulate(mission, plan, time_limit=0.0)
+    assert not report.reproducible
+    d = report.to_dict()
+    assert d["reproducible"] is False
+    assert sum(a["timeouts"] for a in d["agents"].values()) > 0
