@@ -125,6 +125,9 @@ class Mission:
     description: str | None = None
     spans: Mapping[str, Span] = field(default_factory=dict, compare=False)
     """Where each name was declared, for diagnostics of later stages."""
+    lost_link: str = "return"
+    """``return`` (to the base, the default) or ``hold``: what a UAV does when its radio
+    is down or it finds no plan (``lost link hold|return``, docs/agents.md)."""
 
     @property
     def radio_nodes(self) -> tuple[str, ...]:

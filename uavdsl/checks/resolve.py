@@ -23,6 +23,7 @@ from uavdsl import limits
 from uavdsl.checks.events import event_issues
 from uavdsl.diagnostics import Diagnostic, Span
 from uavdsl.grammar.ast import (
+    LOST_LINK_BEHAVIOURS,
     OBJECTIVES,
     Coord,
     EventDecl,
@@ -30,6 +31,7 @@ from uavdsl.grammar.ast import (
     IncludeDecl,
     LatticeDecl,
     LinkDecl,
+    LostLinkDecl,
     MissionDecl,
     Name,
     NoflyDecl,
@@ -234,6 +236,7 @@ class _Checker:
             objectives=objectives,
             description=mission_decl.description,
             spans={n: d.name.span for n, d in self.decls.items()},
+            lost_link=_lost_link(singles.get("lost link")),
         )
 
     # -- structure: E201, E206 -----------------------------------------------------
@@ -274,6 +277,8 @@ class _Checker:
                 key, what = "horizon", "`horizon`"
             elif isinstance(s, OptimizeDecl):
                 key, what = "optimize", "`optimize`"
+            elif isinstance(s, LostLinkDecl):
+                key, what = "lost link", "`lost link`"
             else:
                 continue
             if key in first:
@@ -672,3 +677,11 @@ class _Statements:
     statements: tuple[Statement, ...]
     diagnostics: tuple[Diagnostic, ...]
     sources: Mapping[str, str] = field(default_factory=dict)
+
+
+def _lost_link(decl: Statement | None) -> str:
+    """The ``lost link`` behaviour given, else the default (``return``)."""
+    if decl is None:
+        return LOST_LINK_BEHAVIOURS[0]
+    assert isinstance(decl, LostLinkDecl)
+    return decl.behaviour

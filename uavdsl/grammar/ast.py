@@ -30,12 +30,14 @@ __all__ = [
     "IncludeDecl",
     "OptimizeDecl",
     "EventDecl",
+    "LostLinkDecl",
     "Statement",
     "MissionFile",
     "OBJECT_KINDS",
     "EVENT_KINDS",
     "RANGE_KINDS",
     "OBJECTIVES",
+    "LOST_LINK_BEHAVIOURS",
 ]
 
 
@@ -75,6 +77,8 @@ OBJECT_KINDS = ("base", "relay", "target", "waypoint")
 RANGE_KINDS = ("radio", "move", "sensing")
 EVENT_KINDS = ("fail", "repair", "abort", "lose", "divert", "block", "unblock")
 OBJECTIVES = ("length", "staleness")
+LOST_LINK_BEHAVIOURS = ("return", "hold")
+"""What a UAV does when its radio is down or it finds no plan; the first is the default."""
 
 
 @dataclass(frozen=True)
@@ -178,6 +182,14 @@ class EventDecl:
     span: Span
 
 
+@dataclass(frozen=True)
+class LostLinkDecl:
+    """``lost link hold|return``: the UAVs' lost-link behaviour (default ``return``)."""
+
+    behaviour: Literal["hold", "return"]
+    span: Span
+
+
 Statement = (
     MissionDecl
     | RangeDecl
@@ -190,6 +202,7 @@ Statement = (
     | IncludeDecl
     | OptimizeDecl
     | EventDecl
+    | LostLinkDecl
 )
 
 

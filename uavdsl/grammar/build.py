@@ -100,6 +100,7 @@ class AstBuilder:
         return children[0]
 
     object_kind = node_action_kind = edge_action_kind = range_kind
+    lost_link_kind = range_kind
 
     # Statements.
 
@@ -156,6 +157,11 @@ class AstBuilder:
         keyword, _, step, _, (kind, subjects, places) = children
         last = places[-1] if places else subjects[-1]
         return ast.EventDecl(step, kind, subjects, places, self._span(keyword, last.span))
+
+    def lost_link_decl(self, children: list) -> ast.LostLinkDecl:
+        keyword, _, kind = children
+        end = Span(self.path, kind.line, kind.column, kind.end_line, kind.end_column)
+        return ast.LostLinkDecl(kind.value, self._span(keyword, end))
 
     # Event actions, as (kind, subjects, places) for event_decl.
 

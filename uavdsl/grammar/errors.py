@@ -53,6 +53,7 @@ SYNTAX_TEMPLATES: dict[str, str] = {
     "divert": "at step N: divert UAV to PLACE",
     "block": "at step N: block PLACE -- PLACE",
     "unblock": "at step N: unblock PLACE -- PLACE",
+    "lost": "lost link return|hold",
 }
 """The shape of each statement, by its first word (events: by their action word)."""
 

@@ -68,6 +68,7 @@ STATEMENT_KEYWORDS = (
     "include",
     "optimize",
     "at",
+    "lost",
 )
 """The words that can start a statement, used to suggest a fix for an unknown one."""
 

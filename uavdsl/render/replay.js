@@ -130,7 +130,7 @@
         "class": "uav", "data-uav": u, "data-x": state.at[0], "data-y": state.at[1],
         "data-status": state.status, "data-radio": state.radio ? "up" : "down"
       });
-      var hollow = state.status === "aborted";
+      var hollow = state.status === "aborted" || state.status === "lost-link";
       g.appendChild(svgEl("circle", {
         cx: fmt(p[0]), cy: fmt(p[1]), r: r,
         fill: state.status === "lost" ? "#9a9a9a" : (hollow ? "#ffffff" : colour),

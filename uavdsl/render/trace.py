@@ -25,7 +25,7 @@ TRACE_FORMAT = "uavdsl-trace/1"
 MAX_TRACE_BYTES = 64 * 1024 * 1024
 """Largest trace read; the whole trace is embedded in the replay page."""
 
-UAV_STATUSES = ("active", "aborted", "lost", "diverted", "done")
+UAV_STATUSES = ("active", "aborted", "lost", "diverted", "done", "lost-link")
 
 
 @dataclass(frozen=True)

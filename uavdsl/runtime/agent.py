@@ -18,9 +18,16 @@ The loop, one call of :meth:`Agent.decide` per step ``n``::
 
 The consistency check comes before ``goal_achieved`` (the paper checks the
 goal first): with an inconsistent history every conclusion holds, so the goal
-would look achieved. If no plan is found the agent falls back to a safe
-behaviour: it flies a shortest path towards the base's location (its pictures
-then reach the base by radio or on arrival) and stays there.
+would look achieved.
+
+A UAV whose own radio is down, or which finds no plan, follows the mission's
+lost-link behaviour (``lost link return|hold``, default ``return``): it flies a
+shortest path to the base's location and stays there (its pictures then reach
+the base by radio or on arrival), or it holds where it is. While its radio is
+down it does not reason (it cannot learn anything about the others); when the
+radio works again it replans. Every step spent so is marked in the
+:class:`Decision` (``lost_link``), and the simulation reports the UAV as
+``lost-link`` rather than ``active``.
 """
 
 from __future__ import annotations
@@ -94,10 +101,18 @@ class Decision:
     replanned: bool = False
     plan: tuple[Point, ...] | None = None
     note: str | None = None
+    lost_link: str | None = None
+    """The lost-link behaviour followed at this step (``return`` or ``hold``), if any."""
 
     @property
     def noteworthy(self) -> bool:
-        return bool(self.unexpected or self.explanation is not None or self.replanned or self.note)
+        return bool(
+            self.unexpected
+            or self.explanation is not None
+            or self.replanned
+            or self.note
+            or self.lost_link
+        )
 
 
 @dataclass(frozen=True)
@@ -228,6 +243,8 @@ class Agent:
         self._notes: list[tuple[int, str]] = []
         self._done_at: int | None = None
         self._goal_step = briefing.predicted_length
+        self._lost: str | None = None
+        """Why the UAV follows its lost-link behaviour (``radio``, ``no plan``), or ``None``."""
 
     @property
     def done(self) -> bool:
@@ -243,11 +260,33 @@ class Agent:
         self._path.update({step + i: p for i, p in enumerate(path)})
 
     def _fallback(self, obs: Observation) -> tuple[Point, ...]:
-        """The safe behaviour: a shortest path to the base's location, avoiding known blocks."""
+        """The lost-link path: ``hold`` stays; ``return`` is a shortest path to the base's
+        location, avoiding known blocks (or a stay when none is left)."""
+        if self.mission.lost_link == "hold":
+            return (obs.at,)
         home = self.mission.position[self.mission.base]
         blocked = self.reasoner.blocked_pairs
         route = shortest_path(self.mission.neighbours, obs.at, home.__eq__, blocked)
         return route if route is not None else (obs.at,)
+
+    def _lost_words(self) -> str:
+        if self.mission.lost_link == "hold":
+            return "lost link: holds where it is"
+        return "lost link: returns to the base"
+
+    def _radio_down(self, observation: Observation) -> Decision:
+        """A step with the UAV's own radio down: follow the lost-link behaviour, no reasoning."""
+        n, here = observation.step, observation.at
+        note = None
+        if self._lost != "radio":
+            self._lost = "radio"
+            self._goal_step = None
+            self._adopt(n, self._fallback(observation))
+            note = f"its radio is down; {self._lost_words()}"
+            self._notes.append((n, note))
+        nxt = self._planned(n + 1, here)
+        self.reasoner.record(n, nxt if nxt != here else None)
+        return Decision(step=n, move_to=nxt, note=note, lost_link=self.mission.lost_link)
 
     def decide(self, observation: Observation) -> Decision:
         """Run one turn of the loop on the observation of step ``n``; return the action of ``n``."""
@@ -258,9 +297,15 @@ class Agent:
             return Decision(step=n, move_to=here, done=True)
         r = self.reasoner
         literals = r.observe(observation)
+        if not observation.radio:
+            return self._radio_down(observation)
         unexpected: tuple[str, ...] = ()
         explanation: Explanation | None = None
         notes: list[str] = []
+        resumed = self._lost == "radio"
+        if resumed:
+            self._lost = None
+            notes.append("its radio works again; replanning")
         future = {s: p for s, p in self._path.items() if s > n}
         holds = r.plan_holds(n, future, self._goal_step)
         consistent: bool | None = True
@@ -307,7 +352,7 @@ class Agent:
             )
         replanned = False
         new_path: tuple[Point, ...] | None = None
-        if holds is False:
+        if holds is False or (resumed and holds):
             outcome = r.compute_plan(n)
             if r.calls[-1].stopped_by is not None:
                 notes.append(f"the plan search {r.stop_reason}")
@@ -315,9 +360,11 @@ class Agent:
             if outcome is None:
                 new_path = self._fallback(observation)
                 self._goal_step = None
-                notes.append("no plan found: flying towards the base")
+                self._lost = "no plan"
+                notes.append(f"no plan found; {self._lost_words()}")
                 self._plans.append(ReplanRecord(n, new_path, {}, False, False, fallback=True))
             else:
+                self._lost = None
                 new_path = outcome.path
                 self._goal_step = max(outcome.received.values()) if outcome.reaches_goal else None
                 if not outcome.reaches_goal:
@@ -337,6 +384,7 @@ class Agent:
             replanned=replanned,
             plan=new_path,
             note=note,
+            lost_link=self.mission.lost_link if self._lost else None,
         )
 
     def report(self) -> AgentReport:

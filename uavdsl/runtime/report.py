@@ -24,7 +24,8 @@ TRACE_FORMAT = "uavdsl-trace/1"
 
 @dataclass(frozen=True)
 class UavRecord:
-    """One UAV at one step as reported: ``status`` adds ``done`` to the world's statuses."""
+    """One UAV at one step as reported: ``status`` adds ``done`` and ``lost-link`` (its
+    agent follows the lost-link behaviour) to the world's statuses."""
 
     at: Point
     status: str
@@ -95,6 +96,8 @@ def _decision_dict(d: Decision) -> dict[str, Any]:
         out["plan"] = [list(p) for p in d.plan or ()]
     if d.note:
         out["note"] = d.note
+    if d.lost_link:
+        out["lost_link"] = d.lost_link
     return out
 
 

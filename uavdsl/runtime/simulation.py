@@ -45,16 +45,22 @@ def _check_plan(mission: Mission, plan: Plan) -> None:
             raise PlanMismatch(f"the plan starts {u} at {plan.paths[u][0]}, not at its start")
 
 
+def _status(uav: str, status: str, decisions: dict[str, Decision], done: set[str]) -> str:
+    """The reported status: the world's, with ``done`` and ``lost-link`` for active UAVs
+    whose agent achieved its goal or follows its lost-link behaviour."""
+    if status != "active":
+        return status
+    if uav in done:
+        return "done"
+    decision = decisions.get(uav)
+    return "lost-link" if decision is not None and decision.lost_link else status
+
+
 def _record(
     state: WorldState, received: dict[str, int], decisions: dict[str, Decision], done: set[str]
 ) -> StepRecord:
     uavs = {
-        u: UavRecord(
-            at=s.at,
-            status="done" if u in done and s.status == "active" else s.status,
-            radio=s.radio,
-            pictures=s.pictures,
-        )
+        u: UavRecord(s.at, _status(u, s.status, decisions, done), s.radio, s.pictures)
         for u, s in state.uavs.items()
     }
     contact = tuple(sorted((tuple(sorted(g)) for g in state.groups), key=lambda g: g[0]))

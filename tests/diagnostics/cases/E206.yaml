@@ -36,6 +36,17 @@ fails:
       other.mission: |
         mission other
     expect: ["other.mission:1:1"]
+  - name: two lost-link behaviours
+    mission: |
+      mission m
+      radio range 7
+      move range 3
+      lost link hold
+      base hb at (0, 0)
+      target t1 at (3, 0)
+      uav u1 at hb
+      lost link return
+    expect: ["8:1"]
 passes:
   - name: each singleton once
     mission: |
@@ -46,6 +57,7 @@ passes:
       sensing range 2
       horizon 20
       optimize staleness, length
+      lost link hold
       base hb at (0, 0)
       target t1 at (3, 0)
       uav u1 at hb
