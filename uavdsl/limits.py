@@ -21,6 +21,8 @@ __all__ = [
     "MAX_INT_DIGITS",
     "MAX_RADIO_PAIRS",
     "MAX_POSITION_CELLS",
+    "MAX_AGENT_CELLS",
+    "MAX_REASONING_WORK",
 ]
 
 MAX_FILE_BYTES = 8 * 1024 * 1024
@@ -53,3 +55,23 @@ MAX_POSITION_CELLS = 3_000_000
 Only locations a UAV can have reached by that step count (breadth-first
 distance from its start), so large maps with short horizons stay plannable.
 """
+
+# -- simulation (uavdsl simulate; docs/agents.md, "Bounded cost") ---------------------
+
+MAX_AGENT_CELLS = 1_000_000
+"""(agent, UAV, location, step) cells the agents of one simulation may have to ground.
+
+Every agent grounds every UAV of the mission (the others as the mission plan or an
+explanation has them) up to the horizon, and each UAV's radio is related to every
+other's, so the count is ``agents x UAVs x position cells`` (see
+``MAX_POSITION_CELLS``). Checked by :func:`uavdsl.runtime.simulation.simulate`
+before any agent is built; beyond it the simulation is refused (E601)."""
+
+MAX_REASONING_WORK = 10_000_000
+"""Work all agents of one simulation may spend reasoning, counted deterministically.
+
+Each reasoning call counts the size of the program it solves (steps ground x UAVs x
+locations). Once the agents together have spent this much, they stop reasoning and
+follow the mission's lost-link behaviour, and the report says so: the cost of a
+simulation is bounded whatever its events (each call is bounded by its conflict
+budget, ``uavdsl.runtime.reasoning.CONFLICT_BUDGET``)."""

@@ -16,7 +16,14 @@ import typer
 import yaml
 
 from uavdsl.cli.app import app
-from uavdsl.cli.common import CannotRun, exit_cannot_run, load_mission, load_plan
+from uavdsl.cli.common import (
+    CannotRun,
+    exit_cannot_run,
+    load_mission,
+    load_plan,
+    render_diagnostics,
+)
+from uavdsl.diagnostics import MissionError
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Metrics
 from uavdsl.runtime.report import SimulationReport, StepRecord, trace_lines
@@ -177,6 +184,8 @@ def simulate_command(
         exit_cannot_run(exc)
     except PlanMismatch as exc:
         exit_cannot_run(f"{plan_file}: {exc}")
+    except MissionError as exc:  # the agents' size check (SimulationTooLarge, E601)
+        exit_cannot_run(render_diagnostics(exc.diagnostics, exc.sources))
     if trace is not None:
         try:
             trace.write_text("".join(line + "\n" for line in trace_lines(report)), encoding="utf-8")

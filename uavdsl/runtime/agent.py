@@ -173,6 +173,10 @@ class AgentReport:
     done_at: int | None
     calls: tuple[CallStats, ...] = field(default=(), compare=False)
     ground_seconds: float = field(default=0.0, compare=False)
+    ground_steps: int = field(default=0, compare=False)
+    """The last step the agent's program was ground to (its history and its lookahead)."""
+    work: int = field(default=0, compare=False)
+    """The size of every program it solved, summed (``limits.MAX_REASONING_WORK``)."""
 
     @property
     def replans(self) -> int:
@@ -276,16 +280,29 @@ class Agent:
 
     def _radio_down(self, observation: Observation) -> Decision:
         """A step with the UAV's own radio down: follow the lost-link behaviour, no reasoning."""
+        return self._without_reasoning(observation, "radio", "its radio is down")
+
+    def give_up(self, observation: Observation) -> Decision:
+        """A step after the simulation's reasoning budget is spent (``MAX_REASONING_WORK``):
+        the lost-link behaviour, without reasoning, for the rest of the simulation."""
+        if self.done:
+            return Decision(step=observation.step, move_to=observation.at, done=True)
+        return self._without_reasoning(
+            observation, "spent", "the simulation's reasoning budget is spent"
+        )
+
+    def _without_reasoning(self, observation: Observation, why: str, words: str) -> Decision:
         n, here = observation.step, observation.at
         note = None
-        if self._lost != "radio":
-            self._lost = "radio"
+        if self._lost != why:
+            self._lost = why
             self._goal_step = None
             self._adopt(n, self._fallback(observation))
-            note = f"its radio is down; {self._lost_words()}"
+            note = f"{words}; {self._lost_words()}"
             self._notes.append((n, note))
         nxt = self._planned(n + 1, here)
-        self.reasoner.record(n, nxt if nxt != here else None)
+        if why != "spent":  # the history is kept only while the agent may reason again
+            self.reasoner.record(n, nxt if nxt != here else None)
         return Decision(step=n, move_to=nxt, note=note, lost_link=self.mission.lost_link)
 
     def decide(self, observation: Observation) -> Decision:
@@ -295,6 +312,8 @@ class Agent:
             raise ValueError(f"agent {self.uav} received {observation.uav}'s observation")
         if self.done:
             return Decision(step=n, move_to=here, done=True)
+        if self._lost == "spent":
+            return self.give_up(observation)
         r = self.reasoner
         literals = r.observe(observation)
         if not observation.radio:
@@ -368,7 +387,7 @@ class Agent:
                 new_path = outcome.path
                 self._goal_step = max(outcome.received.values()) if outcome.reaches_goal else None
                 if not outcome.reaches_goal:
-                    notes.append("no plan reaches the goal by the horizon; best effort")
+                    notes.append("no plan reaches the goal within its lookahead; best effort")
                 self._plans.append(_record(outcome))
             self._adopt(n, new_path)
         nxt = self._planned(n + 1, here)
@@ -396,6 +415,8 @@ class Agent:
             done_at=self._done_at,
             calls=tuple(self.reasoner.calls),
             ground_seconds=self.reasoner.ground_seconds,
+            ground_steps=self.reasoner.bound,
+            work=self.reasoner.work,
         )
 
 

@@ -36,6 +36,7 @@ from typing import Literal
 
 import clingo
 
+from uavdsl.checks.lint import earliest_arrival
 from uavdsl.compile import compile_mission, strategy_modules
 from uavdsl.compile.terms import name_term, point_term, symbol_int, symbol_name, symbol_point
 from uavdsl.model import Mission, Point
@@ -187,6 +188,20 @@ def _steps(first: int, last: int) -> list[tuple[str, Sequence[clingo.Symbol]]]:
 _PLANNING = clingo.Function("planning")
 
 
+def lookahead(mission: Mission) -> int:
+    """Steps a new plan may look ahead: a round trip to the location farthest from the base.
+
+    A plan that reaches the goal needs no more (every picture can be flown home within
+    it); when none does within it, the best-effort plan delivers as many pictures as it
+    can by then and the next replanning looks further. This bounds what an agent grounds
+    by the map, not by the horizon (a mission of horizon 1000 on a small map grounds
+    its history, not 1000 steps of future at every replanning).
+    """
+    home = mission.position[mission.base]
+    farthest = max(earliest_arrival(mission, [home]).values(), default=0)
+    return 2 * farthest + _GROUND_MARGIN
+
+
 @dataclass(frozen=True)
 class _Result:
     status: Status
@@ -238,7 +253,12 @@ class Reasoner:
         )
         """The last step ground so far: ``bound`` (the furthest step the agent expects to
         need, e.g. the mission plan's length) plus a margin; :meth:`ensure` extends it."""
+        self.lookahead = lookahead(mission)
+        """How far beyond ``now`` a plan may look: never further than the horizon."""
         self.calls: list[CallStats] = []
+        self.work = 0
+        """The size of every program solved so far, summed (steps x UAVs x locations)."""
+        self._cell = len(mission.uavs) * len(mission.locations)
         self._base = self._instance(mission, uav, mission_plan)
         self._modules = (*strategy_modules("aware", planner=False), AGENT_MODULE)
         self._parts: list[tuple[str, str, str, int]] = []
@@ -428,6 +448,7 @@ class Reasoner:
         The wall-clock limit (``time_limit``) is only the safety net behind the budget.
         """
         t0 = time.perf_counter()
+        self.work += (self.bound + 1) * self._cell
         ground = 0.0
         if self._ctl is not None:
             ctl = self._ctl
@@ -618,10 +639,11 @@ class Reasoner:
         the goal by the horizon, the plan delivers as many pictures as it can.
         """
         r = self._solve("compute_plan", now, self._externals(now, planning=True), optimize=True)
-        while self.bound < self.horizon and not (r.has_model and _delivers_all(r, self.mission)):
-            # No plan reaches the goal within the steps ground so far: ground to the
-            # horizon (the plan's own promise may lie beyond the bound) and plan again.
-            self.ensure(self.horizon)
+        reach = min(self.horizon, now + self.lookahead)
+        while self.bound < reach and not (r.has_model and _delivers_all(r, self.mission)):
+            # No plan reaches the goal within the steps ground so far: ground up to the
+            # lookahead (the plan's own promise may lie beyond the bound) and plan again.
+            self.ensure(reach)
             r = self._solve("compute_plan", now, self._externals(now, planning=True), optimize=True)
         if not r.has_model:
             return None

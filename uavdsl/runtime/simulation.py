@@ -10,6 +10,9 @@ its agent no longer runs. A mission that fails is reported as failed.
 
 from __future__ import annotations
 
+from uavdsl import limits
+from uavdsl.compile.size import position_cells
+from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Plan
 from uavdsl.runtime.agent import Agent, BlindAgent, Decision, brief
@@ -18,7 +21,15 @@ from uavdsl.runtime.reasoning import CONFLICT_BUDGET, SAFETY_NET_SECONDS
 from uavdsl.runtime.report import SimulationReport, StepRecord, UavRecord
 from uavdsl.runtime.truth import GroundTruth, WorldState
 
-__all__ = ["PlanMismatch", "DEFAULT_TIME_LIMIT", "DEFAULT_CONFLICTS", "simulate"]
+__all__ = [
+    "PlanMismatch",
+    "SimulationTooLarge",
+    "DEFAULT_TIME_LIMIT",
+    "DEFAULT_CONFLICTS",
+    "agent_cells",
+    "check_simulation_size",
+    "simulate",
+]
 
 DEFAULT_TIME_LIMIT = SAFETY_NET_SECONDS
 """Seconds allowed to each reasoning call of an agent: the safety net behind the budget."""
@@ -29,6 +40,43 @@ DEFAULT_CONFLICTS = CONFLICT_BUDGET
 
 class PlanMismatch(ValueError):
     """The plan cannot be run in this mission (another mission's, or a UAV without a path)."""
+
+
+class SimulationTooLarge(MissionError):
+    """The agents of this mission would ground more than ``limits.MAX_AGENT_CELLS`` (E601)."""
+
+
+def agent_cells(mission: Mission) -> int:
+    """What the agents of ``mission`` may ground together: agents x UAVs x position cells."""
+    n = len(mission.uavs)
+    return n * n * position_cells(mission)
+
+
+def check_simulation_size(mission: Mission) -> int:
+    """The agents' cells (:func:`agent_cells`); raises :class:`SimulationTooLarge` past the
+    limit, located at the last UAV's declaration (or the mission file)."""
+    cells = agent_cells(mission)
+    if cells <= limits.MAX_AGENT_CELLS:
+        return cells
+    last = mission.uavs[-1] if mission.uavs else None
+    span = mission.spans.get(last) if last is not None else None
+    span = span if span is not None else Span.point(mission.source)
+    n = len(mission.uavs)
+    diagnostic = Diagnostic(
+        "E601",
+        f"the mission is too large to simulate: its {n} agents would ground {cells:,} "
+        f"(agent, UAV, location, step) cells up to horizon {mission.horizon} (limit "
+        f"MAX_AGENT_CELLS = {limits.MAX_AGENT_CELLS:,})",
+        span,
+        help="lower the `horizon`, or use fewer UAVs or locations",
+    )
+    sources: dict[str, str] = {}
+    try:
+        with open(span.file, encoding="utf-8") as f:
+            sources[span.file] = f.read(limits.MAX_FILE_BYTES)
+    except (OSError, UnicodeDecodeError, ValueError):
+        pass
+    raise SimulationTooLarge([diagnostic], sources)
 
 
 def _check_plan(mission: Mission, plan: Plan) -> None:
@@ -90,6 +138,7 @@ def simulate(
     network: SimulatedNetwork | None = None,
     reuse: bool = True,
     conflicts: int = DEFAULT_CONFLICTS,
+    max_work: int = limits.MAX_REASONING_WORK,
 ) -> SimulationReport:
     """Run ``plan`` in ``mission``'s real world with one agent per UAV.
 
@@ -101,8 +150,16 @@ def simulate(
     ``reuse=False`` re-grounds each call from scratch (for the benchmark). Raises
     :class:`PlanMismatch` for a plan that does not belong to the mission; never
     raises for a failed mission.
+
+    The cost is bounded: a mission whose agents would ground more than
+    ``limits.MAX_AGENT_CELLS`` is refused up front (:class:`SimulationTooLarge`, a
+    located E601), and once the agents together have spent ``max_work`` (default
+    ``limits.MAX_REASONING_WORK``) they stop reasoning and follow the lost-link
+    behaviour for the rest of the run.
     """
     _check_plan(mission, plan)
+    if replan:
+        check_simulation_size(mission)
     world = GroundTruth(mission, network if network is not None else IdealNetwork(mission, seed))
     agents: dict[str, Agent | BlindAgent] = {}
     for u in mission.uavs:
@@ -115,16 +172,22 @@ def simulate(
             agents[u] = BlindAgent(briefing)
     done: set[str] = set()
     steps: list[StepRecord] = []
+    work = 0
     while True:
         state = world.state
         decisions: dict[str, Decision] = {}
         for u in mission.uavs:
             if state.uavs[u].status == "active":
-                d = agents[u].decide(world.observe(u))
+                agent = agents[u]
+                if isinstance(agent, Agent) and work >= max_work:
+                    d = agent.give_up(world.observe(u))
+                else:
+                    d = agent.decide(world.observe(u))
                 decisions[u] = d
                 if d.done:
                     done.add(u)
         steps.append(_record(state, world.recorder.received, decisions, done))
+        work = sum(a.reasoner.work for a in agents.values() if isinstance(a, Agent))
         if world.recorder.done or state.step >= mission.horizon:
             break
         intents: dict[str, Point] = {u: d.move_to for u, d in decisions.items()}
