@@ -1,28 +1,77 @@
-"""Benchmark of the agents on the paper mission (missions/relay_failure.mission).
+"""Benchmark of the agents: the paper mission, a family at scale, and the conflict budget.
 
 Measures, in one run: the time of every reasoning call (median and 95th
-percentile, overall and for explain + compute_plan), the whole simulation, and
-the saving of multi-shot reuse (one ground program per agent, history added as
-program parts, modes switched by externals) against re-grounding everything
-from scratch at every call. Prints a table and writes bench/results/agents.json.
+percentile, overall and for explain + compute_plan), the whole simulation (wall
+and CPU seconds: on a shared machine CPU time is the steadier figure), the
+largest number of conflicts any call needed, and how many calls the conflict
+budget or the wall-clock safety net stopped. Rows:
 
-    python bench/bench_agents.py
+- ``relay_failure`` with multi-shot reuse (one ground program per agent,
+  history added as program parts, modes switched by externals) and re-grounding
+  everything from scratch at every call (the saving is printed as a ratio);
+- the scale family (``SCALE``): missions shaped like the paper's at 64-144
+  locations with 3-4 UAVs (``bench_planner.generated_mission``: relays grown
+  from the base, targets spread beyond them), the farther half of the relays
+  failing at step 6, the greedy plan as the mission plan (so the bench measures
+  the agents, not the planner). The ratio of each row's time to the paper
+  mission's is printed beside it.
+
+``--budgets`` instead simulates every bundled mission and prints, per reasoning
+function, the largest number of conflicts a call needed: the measurement behind
+``uavdsl.runtime.reasoning.CONFLICT_BUDGET``.
+
+    python bench/bench_agents.py [--quick] [--budgets]
+
+``--quick`` runs only the first scale instance. Writes bench/results/agents.json
+(or bench/results/agent-budgets.json).
 """
 
 from __future__ import annotations
 
+import argparse
+import dataclasses
 import json
 import statistics
 import sys
 import time
+from collections import defaultdict
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "bench"))
+
+from bench_planner import Instance, generated_mission  # noqa: E402
 
 from uavdsl.checks.api import load_checked  # noqa: E402
+from uavdsl.model import Event, Mission  # noqa: E402
+from uavdsl.plan import Plan  # noqa: E402
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET  # noqa: E402
 from uavdsl.runtime.simulation import simulate  # noqa: E402
+from uavdsl.solve.greedy import greedy_plan  # noqa: E402
 from uavdsl.solve.planner import plan_mission  # noqa: E402
+from uavdsl.world import evaluate  # noqa: E402
+
+SCALE = [
+    Instance(3, 7, 8, horizon=30),
+    Instance(4, 8, 10, horizon=40),
+    Instance(4, 8, 12, horizon=44),
+]
+"""The scale family: 64, 100 and 144 locations (the issue: 65 locations, 3 UAVs, 7 targets)."""
+
+FAIL_AT = 6
+
+
+def scale_mission(spec: Instance) -> tuple[Mission, Plan]:
+    """A generated mission whose farther half of relays fails at step 6, and its greedy plan."""
+    static = generated_mission(spec)
+    far = static.relays[len(static.relays) // 2 :]
+    greedy = greedy_plan(static, "aware")
+    assert greedy is not None, spec.label
+    metrics = evaluate(static, greedy.paths, "aware").metrics
+    plan = Plan(static.name, "aware", False, greedy.paths, metrics)
+    mission = dataclasses.replace(static, events=(Event(FAIL_AT, "fail", tuple(far)),))
+    return mission, plan
 
 
 def _percentile(values: list[float], q: float) -> float:
@@ -30,57 +79,100 @@ def _percentile(values: list[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
-def _run(mission, plan, reuse: bool) -> dict[str, object]:
-    t0 = time.perf_counter()
-    report = simulate(mission, plan, reuse=reuse, time_limit=10.0)
-    total = time.perf_counter() - t0
+def _run(label: str, mission: Mission, plan: Plan, reuse: bool = True) -> dict[str, object]:
+    t0, c0 = time.perf_counter(), time.process_time()
+    report = simulate(mission, plan, reuse=reuse)
+    total, cpu = time.perf_counter() - t0, time.process_time() - c0
     calls = [c for a in report.agents.values() for c in a.calls]
-    replans = [c.seconds for c in calls if c.function in ("explain", "compute_plan")]
-    every = [c.seconds for c in calls]
+    replans = [c.seconds for c in calls if c.function in ("explain", "compute_plan")] or [0.0]
+    every = [c.seconds for c in calls] or [0.0]
     return {
+        "mission": label,
+        "locations": len(mission.locations),
+        "uavs": len(mission.uavs),
         "reuse": reuse,
         "simulation_s": round(total, 3),
+        "cpu_s": round(cpu, 3),
         "success": report.success,
         "length": report.metrics.length,
-        "calls": len(every),
+        "calls": len(calls),
+        "replans": sum(a.replans for a in report.agents.values()),
         "all_median_ms": round(1000 * statistics.median(every), 1),
         "all_p95_ms": round(1000 * _percentile(every, 0.95), 1),
-        "explain_replan_calls": len(replans),
         "explain_replan_median_ms": round(1000 * statistics.median(replans), 1),
         "explain_replan_p95_ms": round(1000 * _percentile(replans, 0.95), 1),
+        "max_conflicts": max((c.conflicts for c in calls), default=0),
         "initial_ground_s": round(sum(a.ground_seconds for a in report.agents.values()), 3),
-        "timeouts": sum(1 for c in calls if c.status.startswith("timeout")),
+        "budget_hits": sum(1 for c in calls if c.stopped_by == "budget"),
+        "timeouts": sum(1 for c in calls if c.stopped_by == "wall-clock"),
+        "reproducible": report.reproducible,
     }
 
 
+KEYS = [
+    "mission",
+    "locations",
+    "uavs",
+    "reuse",
+    "simulation_s",
+    "cpu_s",
+    "calls",
+    "replans",
+    "all_median_ms",
+    "explain_replan_p95_ms",
+    "max_conflicts",
+    "budget_hits",
+    "timeouts",
+    "length",
+    "success",
+]
+
+
+def budgets() -> None:
+    """The largest number of conflicts per reasoning function over the bundled missions."""
+    worst: dict[str, tuple[int, str]] = defaultdict(lambda: (0, ""))
+    for path in sorted((ROOT / "missions").glob("*.mission")):
+        mission = load_checked(path)
+        report = simulate(mission, plan_mission(mission, "aware").plan)
+        for agent in report.agents.values():
+            for c in agent.calls:
+                if c.conflicts >= worst[c.function][0]:
+                    worst[c.function] = (c.conflicts, path.stem)
+    print(f"conflict budget per call: {CONFLICT_BUDGET}")
+    print("function | max conflicts | mission")
+    for function, (n, where) in sorted(worst.items()):
+        print(f"{function} | {n} | {where}")
+    out = ROOT / "bench" / "results" / "agent-budgets.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    doc = {"budget": CONFLICT_BUDGET, "max_conflicts": {f: w[0] for f, w in sorted(worst.items())}}
+    out.write_text(json.dumps(doc, indent=2) + "\n")
+
+
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="only the first scale instance")
+    parser.add_argument("--budgets", action="store_true", help="conflicts per call, bundled")
+    args = parser.parse_args()
+    if args.budgets:
+        budgets()
+        return
     mission = load_checked(ROOT / "missions" / "relay_failure.mission")
     plan = plan_mission(mission, "aware").plan
-    reuse = _run(mission, plan, True)
-    scratch = _run(mission, plan, False)
-    ratio = round(float(scratch["simulation_s"]) / float(reuse["simulation_s"]), 2)
+    reuse = _run("relay_failure", mission, plan, True)
+    scratch = _run("relay_failure", mission, plan, False)
     rows = [reuse, scratch]
-    keys = [
-        "reuse",
-        "simulation_s",
-        "calls",
-        "all_median_ms",
-        "all_p95_ms",
-        "explain_replan_median_ms",
-        "explain_replan_p95_ms",
-        "timeouts",
-        "success",
-    ]
-    print(" | ".join(keys))
+    for spec in SCALE[:1] if args.quick else SCALE:
+        rows.append(_run(spec.label, *scale_mission(spec)))
+    print(" | ".join(KEYS) + " | cpu vs paper")
     for r in rows:
-        print(" | ".join(str(r[k]) for k in keys))
-    print(f"multi-shot saving (re-grounding time / reuse time): {ratio}x")
+        ratio = round(float(r["cpu_s"]) / float(reuse["cpu_s"]), 2)
+        print(" | ".join(str(r[k]) for k in KEYS) + f" | {ratio}x")
+    saving = round(float(scratch["cpu_s"]) / float(reuse["cpu_s"]), 2)
+    print(f"multi-shot saving (re-grounding CPU time / reuse CPU time): {saving}x")
     out = ROOT / "bench" / "results" / "agents.json"
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(
-        json.dumps({"mission": "relay_failure", "runs": rows, "reuse_speedup": ratio}, indent=2)
-        + "\n"
-    )
+    doc = {"runs": rows, "reuse_speedup": saving, "conflict_budget": CONFLICT_BUDGET}
+    out.write_text(json.dumps(doc, indent=2) + "\n")
 
 
 if __name__ == "__main__":
