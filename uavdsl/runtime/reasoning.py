@@ -418,10 +418,11 @@ class Reasoner:
         else:
             for e, s in self._accepted:
                 want[clingo.Function("accepted", [e, _num(s)])] = True
-            # A UAV explained as unpredictable is expected to stay where it was at
-            # the explanation (compute_plan's assumption), so that a plan relying
-            # on it is checked against what is observed next.
-            for s in range(self._explained_at, self.bound):
+            # A UAV explained as unpredictable is expected to stay where it is now
+            # (compute_plan's assumption); its moves in the history are what the
+            # accepted explanation says it may do, so seeing it move again is no
+            # surprise: only a plan that relied on it is checked against it.
+            for s in range(max(self._explained_at, now), self.bound):
                 want[clingo.Function("frozen", [_num(s)])] = True
         want[clingo.Function("last", [_num(self.bound)])] = True
         if goal:
@@ -635,7 +636,7 @@ class Reasoner:
 
         One optimization (core-guided, which proves the lower bounds of the
         mission length quickly) over the objectives of ``agent.lp``, with every
-        UAV that moved unpredictably frozen from the explanation on. When no plan reaches
+        UAV that moved unpredictably frozen from now on. When no plan reaches
         the goal by the horizon, the plan delivers as many pictures as it can.
         """
         r = self._solve("compute_plan", now, self._externals(now, planning=True), optimize=True)

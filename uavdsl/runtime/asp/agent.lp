@@ -93,8 +93,9 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 :- o(block(L,M),S), me(U), o(move(U,M),t-1), h(at(U,L),t-1), S < t-1.
 :- o(block(L,M),S), me(U), o(move(U,L),t-1), h(at(U,M),t-1), S < t-1.
 
-% frozen(S) is on from the step of the accepted explanation on (never while
-% explaining): a UAV that moved unpredictably is assumed to stay where it is.
+% frozen(S) is on from the current step on (never while explaining): a UAV
+% that moved unpredictably is assumed to stay where it is from now on; its
+% moves in the history are what the accepted explanation allows.
 #external frozen(t-1).
 :- frozen(t-1), wild_move(V,t-1).
 
