@@ -190,7 +190,9 @@ RULES: tuple[Rule, ...] = (
         "Coordinates beyond MAX_ABS_COORDINATE, ranges beyond MAX_RANGE, a horizon "
         "beyond MAX_HORIZON, more than MAX_UAVS UAVs, more than MAX_LOCATIONS locations "
         "or more than MAX_STATEMENTS statements. Lattice sizes are computed from their "
-        "bounds before any waypoint is built.",
+        "bounds before any waypoint is built. `simulate` also refuses, at the last UAV's "
+        "declaration, a mission whose agents would ground more than MAX_AGENT_CELLS "
+        "(agent, UAV, location, step) cells.",
     ),
     Rule(
         "W101",
