@@ -67,3 +67,15 @@ def test_when_the_radio_works_again_the_uav_replans_and_completes_the_mission(tm
     assert resumed.replanned and "its radio works again" in (resumed.note or "")
     assert report.success
     assert any('"lost-link"' in line for line in trace_lines(report))
+
+
+def test_an_agent_that_finds_no_plan_follows_the_lost_link_behaviour_until_it_has_one():
+    from tests.runtime.conftest import bundled
+
+    mission, plan = bundled("uav_divert")
+    report = simulate(mission, plan, conflicts=1)  # too small a budget for any first plan
+    u2 = [(s.step, s.agents["u2"]) for s in report.steps if "u2" in s.agents]
+    step, first = next((n, d) for n, d in u2 if d.lost_link)
+    assert "no plan found; lost link: returns to the base" in (first.note or "")
+    assert first.replanned and report.agents["u2"].plans[-1].fallback
+    assert report.steps[step].uavs["u2"].status == "lost-link"
