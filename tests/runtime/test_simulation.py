@@ -64,6 +64,7 @@ def test_the_trace_follows_the_documented_format():
     assert summary == {
         "summary": {
             "success": True,
+            "reproducible": True,
             **{k: report.to_dict()["metrics"][k] for k in ("length", "staleness", "targets")},
         }
     }

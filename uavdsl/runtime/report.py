@@ -175,7 +175,11 @@ def trace_lines(report: SimulationReport) -> Iterator[str]:
     yield _dumps(_header(report))
     for step in report.steps:
         yield _dumps(step.to_dict())
-    summary = {"success": report.success, **_metrics(report.metrics)}
+    summary = {
+        "success": report.success,
+        "reproducible": report.reproducible,
+        **_metrics(report.metrics),
+    }
     yield _dumps({"summary": summary})
 
 
