@@ -214,6 +214,9 @@ class Mission:
     """The grid's place on Earth (``origin`` and friends); None without ``origin``."""
     network: NetworkSettings = NetworkSettings()
     """The simulated network's settings (spec section 8); the default is the ideal network."""
+    lost_link: str = "return"
+    """``return`` (to the base, the default) or ``hold``: what a UAV does when its radio
+    is down or it finds no plan (``lost link hold|return``, docs/agents.md)."""
 
     @property
     def radio_nodes(self) -> tuple[str, ...]:

@@ -25,6 +25,7 @@ from uavdsl.checks.geo import geo_reference
 from uavdsl.checks.network import check_network
 from uavdsl.diagnostics import Diagnostic, Span
 from uavdsl.grammar.ast import (
+    LOST_LINK_BEHAVIOURS,
     OBJECTIVES,
     Coord,
     EventDecl,
@@ -32,6 +33,7 @@ from uavdsl.grammar.ast import (
     IncludeDecl,
     LatticeDecl,
     LinkDecl,
+    LostLinkDecl,
     MissionDecl,
     Name,
     NoflyDecl,
@@ -241,6 +243,7 @@ class _Checker:
             spans={n: d.name.span for n, d in self.decls.items()},
             geo=geo,
             network=network,
+            lost_link=_lost_link(singles.get("lost link")),
         )
 
     # -- structure: E201, E206 -----------------------------------------------------
@@ -281,6 +284,8 @@ class _Checker:
                 key, what = "horizon", "`horizon`"
             elif isinstance(s, OptimizeDecl):
                 key, what = "optimize", "`optimize`"
+            elif isinstance(s, LostLinkDecl):
+                key, what = "lost link", "`lost link`"
             else:
                 continue
             if key in first:
@@ -679,3 +684,11 @@ class _Statements:
     statements: tuple[Statement, ...]
     diagnostics: tuple[Diagnostic, ...]
     sources: Mapping[str, str] = field(default_factory=dict)
+
+
+def _lost_link(decl: Statement | None) -> str:
+    """The ``lost link`` behaviour given, else the default (``return``)."""
+    if decl is None:
+        return LOST_LINK_BEHAVIOURS[0]
+    assert isinstance(decl, LostLinkDecl)
+    return decl.behaviour

@@ -24,6 +24,7 @@ from uavdsl.cli.common import (
     render_diagnostics,
 )
 from uavdsl.cli.network_text import network_step_lines, network_summary_lines
+from uavdsl.diagnostics import MissionError
 from uavdsl.plan import Metrics
 from uavdsl.runtime.report import SimulationReport, trace_lines
 from uavdsl.runtime.simulation import DEFAULT_TIME_LIMIT, PlanMismatch, simulate
@@ -261,6 +262,8 @@ def simulate_command(
         exit_cannot_run(exc)
     except PlanMismatch as exc:
         exit_cannot_run(_mismatch(plan_file, str(exc)))
+    except MissionError as exc:  # the agents' size check (SimulationTooLarge, E601)
+        exit_cannot_run(render_diagnostics(exc.diagnostics, exc.sources))
     if trace is not None:
         try:
             trace.write_text("".join(line + "\n" for line in trace_lines(report)), encoding="utf-8")

@@ -9,7 +9,8 @@ The rules:
 
 - one space between tokens, except none after ``(``, none before ``)``,
   ``,``, ``:`` and ``%`` (so ``(3, 0)``, ``a, b``, ``at step 3: fail r1``,
-  ``5%``), and none before the fraction of a decimal (``47.397742``); operators such as ``--`` and ``->`` get a space on both sides;
+  ``5%``), and none before the fraction of a decimal (``47.397742``);
+  operators such as ``--`` and ``->`` get a space on both sides;
 - statements start in column 1; a line that continues a statement (after a
   comma, or inside parentheses) is indented by four spaces; the description
   string on the line after ``mission NAME`` by two;

@@ -43,12 +43,14 @@ __all__ = [
     "PictureSizeDecl",
     "TrafficDecl",
     "NETWORK_STATEMENTS",
+    "LostLinkDecl",
     "Statement",
     "MissionFile",
     "OBJECT_KINDS",
     "EVENT_KINDS",
     "RANGE_KINDS",
     "OBJECTIVES",
+    "LOST_LINK_BEHAVIOURS",
 ]
 
 
@@ -88,6 +90,8 @@ OBJECT_KINDS = ("base", "relay", "target", "waypoint")
 RANGE_KINDS = ("radio", "move", "sensing")
 EVENT_KINDS = ("fail", "repair", "abort", "lose", "divert", "block", "unblock")
 OBJECTIVES = ("length", "staleness")
+LOST_LINK_BEHAVIOURS = ("return", "hold")
+"""What a UAV does when its radio is down or it finds no plan; the first is the default."""
 
 
 @dataclass(frozen=True)
@@ -315,6 +319,14 @@ NETWORK_STATEMENTS = (BandwidthDecl, LossDecl, PriorityDecl, PictureSizeDecl, Tr
 """The statements that make ``simulate`` use the unreliable network (spec section 8)."""
 
 
+@dataclass(frozen=True)
+class LostLinkDecl:
+    """``lost link hold|return``: the UAVs' lost-link behaviour (default ``return``)."""
+
+    behaviour: Literal["hold", "return"]
+    span: Span
+
+
 Statement = (
     MissionDecl
     | RangeDecl
@@ -336,6 +348,7 @@ Statement = (
     | PriorityDecl
     | PictureSizeDecl
     | TrafficDecl
+    | LostLinkDecl
 )
 
 

@@ -60,6 +60,7 @@ SYNTAX_TEMPLATES: dict[str, str] = {
     "network": "network bandwidth N | network loss A% to B% | network priority mission|fifo",
     "picture": "picture size N",
     "traffic": "traffic NAME -> NAME rate N [from step N to step M]",
+    "lost": "lost link return|hold",
 }
 """The shape of each statement, by its first word (events: by their action word)."""
 

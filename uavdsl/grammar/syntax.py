@@ -75,6 +75,7 @@ STATEMENT_KEYWORDS = (
     "network",
     "picture",
     "traffic",
+    "lost",
 )
 """The words that can start a statement, used to suggest a fix for an unknown one."""
 

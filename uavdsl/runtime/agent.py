@@ -18,9 +18,16 @@ The loop, one call of :meth:`Agent.decide` per step ``n``::
 
 The consistency check comes before ``goal_achieved`` (the paper checks the
 goal first): with an inconsistent history every conclusion holds, so the goal
-would look achieved. If no plan is found the agent falls back to a safe
-behaviour: it flies a shortest path towards the base's location (its pictures
-then reach the base by radio or on arrival) and stays there.
+would look achieved.
+
+A UAV whose own radio is down, or which finds no plan, follows the mission's
+lost-link behaviour (``lost link return|hold``, default ``return``): it flies a
+shortest path to the base's location and stays there (its pictures then reach
+the base by radio or on arrival), or it holds where it is. While its radio is
+down it does not reason (it cannot learn anything about the others); when the
+radio works again it replans. Every step spent so is marked in the
+:class:`Decision` (``lost_link``), and the simulation reports the UAV as
+``lost-link`` rather than ``active``.
 """
 
 from __future__ import annotations
@@ -33,7 +40,14 @@ from types import MappingProxyType
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Plan
 from uavdsl.runtime.observation import Observation, literal_text
-from uavdsl.runtime.reasoning import CallStats, Explanation, PlanOutcome, Reasoner
+from uavdsl.runtime.reasoning import (
+    CONFLICT_BUDGET,
+    SAFETY_NET_SECONDS,
+    CallStats,
+    Explanation,
+    PlanOutcome,
+    Reasoner,
+)
 from uavdsl.runtime.routes import shortest_path
 
 __all__ = [
@@ -87,10 +101,18 @@ class Decision:
     replanned: bool = False
     plan: tuple[Point, ...] | None = None
     note: str | None = None
+    lost_link: str | None = None
+    """The lost-link behaviour followed at this step (``return`` or ``hold``), if any."""
 
     @property
     def noteworthy(self) -> bool:
-        return bool(self.unexpected or self.explanation is not None or self.replanned or self.note)
+        return bool(
+            self.unexpected
+            or self.explanation is not None
+            or self.replanned
+            or self.note
+            or self.lost_link
+        )
 
 
 @dataclass(frozen=True)
@@ -151,6 +173,10 @@ class AgentReport:
     done_at: int | None
     calls: tuple[CallStats, ...] = field(default=(), compare=False)
     ground_seconds: float = field(default=0.0, compare=False)
+    ground_steps: int = field(default=0, compare=False)
+    """The last step the agent's program was ground to (its history and its lookahead)."""
+    work: int = field(default=0, compare=False)
+    """The size of every program it solved, summed (``limits.MAX_REASONING_WORK``)."""
 
     @property
     def replans(self) -> int:
@@ -163,8 +189,16 @@ class AgentReport:
             "plans": [p.to_dict() for p in self.plans],
             "notes": [{"step": s, "note": n} for s, n in self.notes],
             "done_at": self.done_at,
-            "timeouts": sum(1 for c in self.calls if c.status.startswith("timeout")),
+            "timeouts": sum(1 for c in self.calls if c.stopped_by == "wall-clock"),
+            "budget_hits": sum(1 for c in self.calls if c.stopped_by == "budget"),
+            "budget_steps": sorted({c.step for c in self.calls if c.stopped_by == "budget"}),
+            "timeout_steps": sorted({c.step for c in self.calls if c.stopped_by == "wall-clock"}),
         }
+
+    @property
+    def reproducible(self) -> bool:
+        """No reasoning call of this agent was stopped by the wall-clock safety net."""
+        return all(c.stopped_by != "wall-clock" for c in self.calls)
 
 
 class BlindAgent:
@@ -190,9 +224,10 @@ class Agent:
         self,
         briefing: AgentBriefing,
         *,
-        time_limit: float = 1.0,
+        time_limit: float = SAFETY_NET_SECONDS,
         seed: int = 0,
         reuse: bool = True,
+        conflicts: int = CONFLICT_BUDGET,
     ) -> None:
         self.uav = briefing.uav
         self.mission = briefing.mission
@@ -204,6 +239,7 @@ class Agent:
             seed=seed,
             reuse=reuse,
             bound=_furthest(briefing),
+            conflicts=conflicts,
         )
         self._path: dict[int, Point] = dict(enumerate(briefing.mission_plan[briefing.uav]))
         self._explanations: list[ExplanationRecord] = []
@@ -211,6 +247,8 @@ class Agent:
         self._notes: list[tuple[int, str]] = []
         self._done_at: int | None = None
         self._goal_step = briefing.predicted_length
+        self._lost: str | None = None
+        """Why the UAV follows its lost-link behaviour (``radio``, ``no plan``), or ``None``."""
 
     @property
     def done(self) -> bool:
@@ -226,11 +264,46 @@ class Agent:
         self._path.update({step + i: p for i, p in enumerate(path)})
 
     def _fallback(self, obs: Observation) -> tuple[Point, ...]:
-        """The safe behaviour: a shortest path to the base's location, avoiding known blocks."""
+        """The lost-link path: ``hold`` stays; ``return`` is a shortest path to the base's
+        location, avoiding known blocks (or a stay when none is left)."""
+        if self.mission.lost_link == "hold":
+            return (obs.at,)
         home = self.mission.position[self.mission.base]
         blocked = self.reasoner.blocked_pairs
         route = shortest_path(self.mission.neighbours, obs.at, home.__eq__, blocked)
         return route if route is not None else (obs.at,)
+
+    def _lost_words(self) -> str:
+        if self.mission.lost_link == "hold":
+            return "lost link: holds where it is"
+        return "lost link: returns to the base"
+
+    def _radio_down(self, observation: Observation) -> Decision:
+        """A step with the UAV's own radio down: follow the lost-link behaviour, no reasoning."""
+        return self._without_reasoning(observation, "radio", "its radio is down")
+
+    def give_up(self, observation: Observation) -> Decision:
+        """A step after the simulation's reasoning budget is spent (``MAX_REASONING_WORK``):
+        the lost-link behaviour, without reasoning, for the rest of the simulation."""
+        if self.done:
+            return Decision(step=observation.step, move_to=observation.at, done=True)
+        return self._without_reasoning(
+            observation, "spent", "the simulation's reasoning budget is spent"
+        )
+
+    def _without_reasoning(self, observation: Observation, why: str, words: str) -> Decision:
+        n, here = observation.step, observation.at
+        note = None
+        if self._lost != why:
+            self._lost = why
+            self._goal_step = None
+            self._adopt(n, self._fallback(observation))
+            note = f"{words}; {self._lost_words()}"
+            self._notes.append((n, note))
+        nxt = self._planned(n + 1, here)
+        if why != "spent":  # the history is kept only while the agent may reason again
+            self.reasoner.record(n, nxt if nxt != here else None)
+        return Decision(step=n, move_to=nxt, note=note, lost_link=self.mission.lost_link)
 
     def decide(self, observation: Observation) -> Decision:
         """Run one turn of the loop on the observation of step ``n``; return the action of ``n``."""
@@ -239,25 +312,35 @@ class Agent:
             raise ValueError(f"agent {self.uav} received {observation.uav}'s observation")
         if self.done:
             return Decision(step=n, move_to=here, done=True)
+        if self._lost == "spent":
+            return self.give_up(observation)
         r = self.reasoner
         literals = r.observe(observation)
+        if not observation.radio:
+            return self._radio_down(observation)
         unexpected: tuple[str, ...] = ()
         explanation: Explanation | None = None
         notes: list[str] = []
+        resumed = self._lost == "radio"
+        if resumed:
+            self._lost = None
+            notes.append("its radio works again; replanning")
         future = {s: p for s, p in self._path.items() if s > n}
         holds = r.plan_holds(n, future, self._goal_step)
         consistent: bool | None = True
         if holds is None:
-            notes.append("the reality check timed out; assuming nothing unexpected")
+            notes.append(f"the reality check {r.stop_reason}; assuming nothing unexpected")
         elif not holds:
             consistent = r.consistent(n)
             if consistent is None:
-                notes.append("the reality check timed out; replanning")
+                notes.append(f"the reality check {r.stop_reason}; replanning")
             elif consistent:
                 notes.append("the plan no longer reaches the goal in any model of the history")
             else:
                 unexpected = tuple(literal_text(lit, n) for lit in r.expected(n, literals))
                 explanation = r.explain(n)
+                if r.calls[-1].stopped_by is not None:
+                    notes.append(f"the diagnosis {r.stop_reason}")
                 if explanation is None:
                     r.ignore(n)
                     notes.append(f"no explanation found; observations of step {n} set aside")
@@ -288,19 +371,23 @@ class Agent:
             )
         replanned = False
         new_path: tuple[Point, ...] | None = None
-        if holds is False:
+        if holds is False or (resumed and holds):
             outcome = r.compute_plan(n)
+            if r.calls[-1].stopped_by is not None:
+                notes.append(f"the plan search {r.stop_reason}")
             replanned = True
             if outcome is None:
                 new_path = self._fallback(observation)
                 self._goal_step = None
-                notes.append("no plan found: flying towards the base")
+                self._lost = "no plan"
+                notes.append(f"no plan found; {self._lost_words()}")
                 self._plans.append(ReplanRecord(n, new_path, {}, False, False, fallback=True))
             else:
+                self._lost = None
                 new_path = outcome.path
                 self._goal_step = max(outcome.received.values()) if outcome.reaches_goal else None
                 if not outcome.reaches_goal:
-                    notes.append("no plan reaches the goal by the horizon; best effort")
+                    notes.append("no plan reaches the goal within its lookahead; best effort")
                 self._plans.append(_record(outcome))
             self._adopt(n, new_path)
         nxt = self._planned(n + 1, here)
@@ -316,6 +403,7 @@ class Agent:
             replanned=replanned,
             plan=new_path,
             note=note,
+            lost_link=self.mission.lost_link if self._lost else None,
         )
 
     def report(self) -> AgentReport:
@@ -327,6 +415,8 @@ class Agent:
             done_at=self._done_at,
             calls=tuple(self.reasoner.calls),
             ground_seconds=self.reasoner.ground_seconds,
+            ground_steps=self.reasoner.bound,
+            work=self.reasoner.work,
         )
 
 

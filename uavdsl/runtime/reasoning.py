@@ -36,6 +36,7 @@ from typing import Literal
 
 import clingo
 
+from uavdsl.checks.lint import earliest_arrival
 from uavdsl.compile import compile_mission, strategy_modules
 from uavdsl.compile.terms import name_term, point_term, symbol_int, symbol_name, symbol_point
 from uavdsl.model import Mission, Point
@@ -44,6 +45,8 @@ from uavdsl.runtime.radio.channel import lossy_spots
 
 __all__ = [
     "AGENT_MODULE",
+    "CONFLICT_BUDGET",
+    "SAFETY_NET_SECONDS",
     "CallStats",
     "Hypothesis",
     "Explanation",
@@ -59,11 +62,26 @@ TRANSFER_MODULE = Path(str(resources.files("uavdsl.runtime") / "asp" / "transfer
 """Transfers that did not complete on the unreliable network (``docs/network.md``)."""
 
 _OPTIONS = ("--parallel-mode=1", "--warn=none")
+
+CONFLICT_BUDGET = 20_000
+"""Conflicts allowed to each reasoning call (clingo's solve limit): the deterministic bound.
+
+Measured on the bundled missions (``python bench/bench_agents.py --budgets``): no call
+needs more than about 1,100 conflicts (relay_failure's compute_plan), so a call that
+meets this budget is one the bundled missions never make. A call stopped by it ends
+the same way on every machine and under any load: its best answer so far is used,
+as after a wall-clock timeout, and the run stays reproducible."""
+
+SAFETY_NET_SECONDS = 30.0
+"""The default wall-clock limit per call: only a safety net behind the conflict budget.
+
+A call that hits it depends on the machine's speed and load, so the simulation
+reports the run as not reproducible (``SimulationReport.reproducible``)."""
 _OPT_STRATEGY = "usc,k"
 """Core-guided optimization: bounds of lexicographic objectives are proved from unsat cores,
 which measured several times faster than branch-and-bound on the paper mission."""
 
-Status = Literal["sat", "unsat", "optimum", "timeout", "timeout-model"]
+Status = Literal["sat", "unsat", "optimum", "budget", "budget-model", "timeout", "timeout-model"]
 
 
 @dataclass(frozen=True)
@@ -75,6 +93,18 @@ class CallStats:
     seconds: float
     status: str
     ground_seconds: float = 0.0
+    conflicts: int = 0
+    """Conflicts the solver met in this call (deterministic: the budget counts them)."""
+
+    @property
+    def stopped_by(self) -> str | None:
+        """``"budget"`` (the conflict budget, reproducible), ``"wall-clock"`` (the safety
+        net, not reproducible) or ``None`` when the call ran to its end."""
+        if self.status.startswith("budget"):
+            return "budget"
+        if self.status.startswith("timeout"):
+            return "wall-clock"
+        return None
 
 
 @dataclass(frozen=True)
@@ -166,6 +196,20 @@ def _steps(first: int, last: int) -> list[tuple[str, Sequence[clingo.Symbol]]]:
 _PLANNING = clingo.Function("planning")
 
 
+def lookahead(mission: Mission) -> int:
+    """Steps a new plan may look ahead: a round trip to the location farthest from the base.
+
+    A plan that reaches the goal needs no more (every picture can be flown home within
+    it); when none does within it, the best-effort plan delivers as many pictures as it
+    can by then and the next replanning looks further. This bounds what an agent grounds
+    by the map, not by the horizon (a mission of horizon 1000 on a small map grounds
+    its history, not 1000 steps of future at every replanning).
+    """
+    home = mission.position[mission.base]
+    farthest = max(earliest_arrival(mission, [home]).values(), default=0)
+    return 2 * farthest + _GROUND_MARGIN
+
+
 @dataclass(frozen=True)
 class _Result:
     status: Status
@@ -174,7 +218,12 @@ class _Result:
 
     @property
     def has_model(self) -> bool:
-        return self.status in ("sat", "optimum", "timeout-model")
+        return self.status in ("sat", "optimum", "budget-model", "timeout-model")
+
+    @property
+    def stopped(self) -> bool:
+        """Stopped by the conflict budget or the wall-clock net before any answer."""
+        return self.status in ("budget", "timeout")
 
 
 def _delivers_all(result: _Result, mission: Mission) -> bool:
@@ -194,14 +243,16 @@ class Reasoner:
         uav: str,
         mission_plan: Mapping[str, Sequence[Point]],
         *,
-        time_limit: float = 1.0,
+        time_limit: float = SAFETY_NET_SECONDS,
         seed: int = 0,
         reuse: bool = True,
         bound: int | None = None,
+        conflicts: int = CONFLICT_BUDGET,
     ) -> None:
         self.mission = mission
         self.uav = uav
         self.time_limit = time_limit
+        self.conflicts = conflicts
         self.seed = seed
         self.reuse = reuse
         self.horizon = mission.horizon
@@ -210,7 +261,12 @@ class Reasoner:
         )
         """The last step ground so far: ``bound`` (the furthest step the agent expects to
         need, e.g. the mission plan's length) plus a margin; :meth:`ensure` extends it."""
+        self.lookahead = lookahead(mission)
+        """How far beyond ``now`` a plan may look: never further than the horizon."""
         self.calls: list[CallStats] = []
+        self.work = 0
+        """The size of every program solved so far, summed (steps x UAVs x locations)."""
+        self._cell = len(mission.uavs) * len(mission.locations)
         self._base = self._instance(mission, uav, mission_plan)
         self._modules = (*strategy_modules("aware", planner=False), AGENT_MODULE, TRANSFER_MODULE)
         self._parts: list[tuple[str, str, str, int]] = []
@@ -377,10 +433,11 @@ class Reasoner:
         else:
             for e, s in self._accepted:
                 want[clingo.Function("accepted", [e, _num(s)])] = True
-            # A UAV explained as unpredictable is expected to stay where it was at
-            # the explanation (compute_plan's assumption), so that a plan relying
-            # on it is checked against what is observed next.
-            for s in range(self._explained_at, self.bound):
+            # A UAV explained as unpredictable is expected to stay where it is now
+            # (compute_plan's assumption); its moves in the history are what the
+            # accepted explanation says it may do, so seeing it move again is no
+            # surprise: only a plan that relied on it is checked against it.
+            for s in range(max(self._explained_at, now), self.bound):
                 want[clingo.Function("frozen", [_num(s)])] = True
         want[clingo.Function("last", [_num(self.bound)])] = True
         if goal:
@@ -407,11 +464,14 @@ class Reasoner:
         optimize: bool,
         *,
         assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
-        budget: float | None = None,
         record: bool = True,
     ) -> _Result:
-        """Switch the externals to ``want`` and solve within ``budget`` seconds."""
+        """Switch the externals to ``want`` and solve within the conflict budget.
+
+        The wall-clock limit (``time_limit``) is only the safety net behind the budget.
+        """
         t0 = time.perf_counter()
+        self.work += (self.bound + 1) * self._cell
         ground = 0.0
         if self._ctl is not None:
             ctl = self._ctl
@@ -430,12 +490,13 @@ class Reasoner:
         config.solve.opt_mode = "opt" if optimize else "ignore"  # type: ignore[union-attr]
         config.solver.opt_strategy = _OPT_STRATEGY  # type: ignore[union-attr]
         ctl.configuration.solve.models = 0 if optimize else 1  # type: ignore[union-attr]
+        config.solve.solve_limit = f"{self.conflicts},umax"  # type: ignore[union-attr]
         found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
 
         def on_model(model: clingo.Model) -> None:
             found.append((tuple(model.symbols(shown=True)), tuple(model.cost)))
 
-        limit = self.time_limit if budget is None else max(budget, 0.0)
+        limit = self.time_limit
         with ctl.solve(  # type: ignore[call-overload]
             on_model=on_model, async_=True, assumptions=list(assumptions)
         ) as handle:
@@ -443,21 +504,36 @@ class Reasoner:
             if not finished:
                 handle.cancel()
             result = handle.get()
+        conflicts = int(ctl.statistics["solving"]["solvers"]["conflicts"])
         if not finished:
             status: Status = "timeout-model" if found else "timeout"
+        elif result.unknown:
+            status = "budget-model" if found else "budget"
         elif result.unsatisfiable:
             status = "unsat"
         else:
             status = "optimum" if optimize else "sat"
         symbols, cost = found[-1] if found else ((), ())
         if record:
-            self.calls.append(CallStats(function, now, time.perf_counter() - t0, status, ground))
+            self.calls.append(
+                CallStats(function, now, time.perf_counter() - t0, status, ground, conflicts)
+            )
         return _Result(status, symbols, cost)
+
+    @property
+    def stop_reason(self) -> str:
+        """How the last call was stopped, in words (for the agents' notes)."""
+        last = self.calls[-1].stopped_by if self.calls else None
+        if last == "budget":
+            return f"hit its conflict budget ({self.conflicts})"
+        if last == "wall-clock":
+            return f"hit the wall-clock safety net of {self.time_limit:g} s"
+        return "ended"
 
     def consistent(self, now: int) -> bool | None:
         """Whether the history is explained by the accepted explanation; ``None`` on timeout."""
         r = self._solve("unexpected", now, self._externals(now), optimize=False)
-        if r.status == "timeout":
+        if r.stopped:
             return None
         if r.has_model:
             # A model in which the base still lacks a picture settles goal_achieved(now).
@@ -495,7 +571,7 @@ class Reasoner:
         r = self._solve(
             "unexpected", now, self._externals(now), optimize=False, assumptions=assumptions
         )
-        if r.status == "timeout":
+        if r.stopped:
             return None
         if r.has_model:
             self._counter_model = clingo.Function("unfinished", [_num(now)]) in r.symbols
@@ -589,14 +665,15 @@ class Reasoner:
 
         One optimization (core-guided, which proves the lower bounds of the
         mission length quickly) over the objectives of ``agent.lp``, with every
-        UAV that moved unpredictably frozen from the explanation on. When no plan reaches
+        UAV that moved unpredictably frozen from now on. When no plan reaches
         the goal by the horizon, the plan delivers as many pictures as it can.
         """
         r = self._solve("compute_plan", now, self._externals(now, planning=True), optimize=True)
-        while self.bound < self.horizon and not (r.has_model and _delivers_all(r, self.mission)):
-            # No plan reaches the goal within the steps ground so far: ground to the
-            # horizon (the plan's own promise may lie beyond the bound) and plan again.
-            self.ensure(self.horizon)
+        reach = min(self.horizon, now + self.lookahead)
+        while self.bound < reach and not (r.has_model and _delivers_all(r, self.mission)):
+            # No plan reaches the goal within the steps ground so far: ground up to the
+            # lookahead (the plan's own promise may lie beyond the bound) and plan again.
+            self.ensure(reach)
             r = self._solve("compute_plan", now, self._externals(now, planning=True), optimize=True)
         if not r.has_model:
             return None

@@ -25,7 +25,8 @@ TRACE_FORMAT = "uavdsl-trace/1"
 
 @dataclass(frozen=True)
 class UavRecord:
-    """One UAV at one step as reported: ``status`` adds ``done`` to the world's statuses."""
+    """One UAV at one step as reported: ``status`` adds ``done`` and ``lost-link`` (its
+    agent follows the lost-link behaviour) to the world's statuses."""
 
     at: Point
     status: str
@@ -101,6 +102,8 @@ def _decision_dict(d: Decision) -> dict[str, Any]:
         out["plan"] = [list(p) for p in d.plan or ()]
     if d.note:
         out["note"] = d.note
+    if d.lost_link:
+        out["lost_link"] = d.lost_link
     return out
 
 
@@ -128,6 +131,11 @@ class SimulationReport:
     def success(self) -> bool:
         return self.metrics.success
 
+    @property
+    def reproducible(self) -> bool:
+        """No reasoning call was stopped by the wall-clock safety net (only by its budget)."""
+        return all(a.reproducible for a in self.agents.values())
+
     def to_dict(self) -> dict[str, Any]:
         """The JSON/YAML report of ``uavdsl simulate`` (``docs/agents.md``)."""
         out = {
@@ -136,6 +144,7 @@ class SimulationReport:
             "seed": self.seed,
             "replan": self.replan,
             "success": self.success,
+            "reproducible": self.reproducible,
             "metrics": _metrics(self.metrics),
             "predicted": _metrics(self.predicted),
             "agents": {u: a.to_dict() for u, a in self.agents.items()},
@@ -180,7 +189,11 @@ def trace_lines(report: SimulationReport) -> Iterator[str]:
     yield _dumps(_header(report))
     for step in report.steps:
         yield _dumps(step.to_dict())
-    summary = {"success": report.success, **_metrics(report.metrics)}
+    summary = {
+        "success": report.success,
+        "reproducible": report.reproducible,
+        **_metrics(report.metrics),
+    }
     if report.network is not None:
         summary["network"] = report.network.to_dict()
     yield _dumps({"summary": summary})

@@ -10,21 +10,73 @@ its agent no longer runs. A mission that fails is reported as failed.
 
 from __future__ import annotations
 
+from uavdsl import limits
+from uavdsl.compile.size import position_cells
+from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Plan
 from uavdsl.runtime.agent import Agent, BlindAgent, Decision, brief
 from uavdsl.runtime.network import SimulatedNetwork, network_for
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET, SAFETY_NET_SECONDS
 from uavdsl.runtime.report import SimulationReport, StepRecord, UavRecord
 from uavdsl.runtime.truth import GroundTruth, WorldState
 
-__all__ = ["PlanMismatch", "DEFAULT_TIME_LIMIT", "simulate"]
+__all__ = [
+    "PlanMismatch",
+    "SimulationTooLarge",
+    "DEFAULT_TIME_LIMIT",
+    "DEFAULT_CONFLICTS",
+    "agent_cells",
+    "check_simulation_size",
+    "simulate",
+]
 
-DEFAULT_TIME_LIMIT = 1.0
-"""Seconds allowed to each reasoning call of an agent."""
+DEFAULT_TIME_LIMIT = SAFETY_NET_SECONDS
+"""Seconds allowed to each reasoning call of an agent: the safety net behind the budget."""
+
+DEFAULT_CONFLICTS = CONFLICT_BUDGET
+"""Conflicts allowed to each reasoning call: the deterministic budget."""
 
 
 class PlanMismatch(ValueError):
     """The plan cannot be run in this mission (another mission's, or a UAV without a path)."""
+
+
+class SimulationTooLarge(MissionError):
+    """The agents of this mission would ground more than ``limits.MAX_AGENT_CELLS`` (E601)."""
+
+
+def agent_cells(mission: Mission) -> int:
+    """What the agents of ``mission`` may ground together: agents x UAVs x position cells."""
+    n = len(mission.uavs)
+    return n * n * position_cells(mission)
+
+
+def check_simulation_size(mission: Mission) -> int:
+    """The agents' cells (:func:`agent_cells`); raises :class:`SimulationTooLarge` past the
+    limit, located at the last UAV's declaration (or the mission file)."""
+    cells = agent_cells(mission)
+    if cells <= limits.MAX_AGENT_CELLS:
+        return cells
+    last = mission.uavs[-1] if mission.uavs else None
+    span = mission.spans.get(last) if last is not None else None
+    span = span if span is not None else Span.point(mission.source)
+    n = len(mission.uavs)
+    diagnostic = Diagnostic(
+        "E601",
+        f"the mission is too large to simulate: its {n} agents would ground {cells:,} "
+        f"(agent, UAV, location, step) cells up to horizon {mission.horizon} (limit "
+        f"MAX_AGENT_CELLS = {limits.MAX_AGENT_CELLS:,})",
+        span,
+        help="lower the `horizon`, or use fewer UAVs or locations",
+    )
+    sources: dict[str, str] = {}
+    try:
+        with open(span.file, encoding="utf-8") as f:
+            sources[span.file] = f.read(limits.MAX_FILE_BYTES)
+    except (OSError, UnicodeDecodeError, ValueError):
+        pass
+    raise SimulationTooLarge([diagnostic], sources)
 
 
 def _check_plan(mission: Mission, plan: Plan) -> None:
@@ -41,16 +93,22 @@ def _check_plan(mission: Mission, plan: Plan) -> None:
             raise PlanMismatch(f"the plan starts {u} at {plan.paths[u][0]}, not at its start")
 
 
+def _status(uav: str, status: str, decisions: dict[str, Decision], done: set[str]) -> str:
+    """The reported status: the world's, with ``done`` and ``lost-link`` for active UAVs
+    whose agent achieved its goal or follows its lost-link behaviour."""
+    if status != "active":
+        return status
+    if uav in done:
+        return "done"
+    decision = decisions.get(uav)
+    return "lost-link" if decision is not None and decision.lost_link else status
+
+
 def _record(
     state: WorldState, received: dict[str, int], decisions: dict[str, Decision], done: set[str]
 ) -> StepRecord:
     uavs = {
-        u: UavRecord(
-            at=s.at,
-            status="done" if u in done and s.status == "active" else s.status,
-            radio=s.radio,
-            pictures=s.pictures,
-        )
+        u: UavRecord(s.at, _status(u, s.status, decisions, done), s.radio, s.pictures)
         for u, s in state.uavs.items()
     }
     contact = tuple(sorted((tuple(sorted(g)) for g in state.groups), key=lambda g: g[0]))
@@ -80,36 +138,57 @@ def simulate(
     time_limit: float = DEFAULT_TIME_LIMIT,
     network: SimulatedNetwork | None = None,
     reuse: bool = True,
+    conflicts: int = DEFAULT_CONFLICTS,
+    max_work: int = limits.MAX_REASONING_WORK,
 ) -> SimulationReport:
     """Run ``plan`` in ``mission``'s real world with one agent per UAV.
 
     ``replan=False`` executes the plan blindly (no agent reasons). ``seed`` seeds
     the network layer and the solver; the same input gives the same report.
-    ``time_limit`` bounds every reasoning call; ``reuse=False`` re-grounds each
-    call from scratch (for the benchmark). Raises :class:`PlanMismatch` for a plan
-    that does not belong to the mission; never raises for a failed mission.
+    ``conflicts`` bounds every reasoning call deterministically (the solver's
+    conflicts); ``time_limit`` (seconds) is the safety net behind it, and a run in
+    which it fired is not reproducible (``SimulationReport.reproducible``);
+    ``reuse=False`` re-grounds each call from scratch (for the benchmark). Raises
+    :class:`PlanMismatch` for a plan that does not belong to the mission; never
+    raises for a failed mission.
+
+    The cost is bounded: a mission whose agents would ground more than
+    ``limits.MAX_AGENT_CELLS`` is refused up front (:class:`SimulationTooLarge`, a
+    located E601), and once the agents together have spent ``max_work`` (default
+    ``limits.MAX_REASONING_WORK``) they stop reasoning and follow the lost-link
+    behaviour for the rest of the run.
     """
     _check_plan(mission, plan)
+    if replan:
+        check_simulation_size(mission)
     world = GroundTruth(mission, network if network is not None else network_for(mission, seed))
     agents: dict[str, Agent | BlindAgent] = {}
     for u in mission.uavs:
         briefing = brief(mission, plan, u)
         if replan:
-            agents[u] = Agent(briefing, time_limit=time_limit, seed=seed, reuse=reuse)
+            agents[u] = Agent(
+                briefing, time_limit=time_limit, seed=seed, reuse=reuse, conflicts=conflicts
+            )
         else:
             agents[u] = BlindAgent(briefing)
     done: set[str] = set()
     steps: list[StepRecord] = []
+    work = 0
     while True:
         state = world.state
         decisions: dict[str, Decision] = {}
         for u in mission.uavs:
             if state.uavs[u].status == "active":
-                d = agents[u].decide(world.observe(u))
+                agent = agents[u]
+                if isinstance(agent, Agent) and work >= max_work:
+                    d = agent.give_up(world.observe(u))
+                else:
+                    d = agent.decide(world.observe(u))
                 decisions[u] = d
                 if d.done:
                     done.add(u)
         steps.append(_record(state, world.recorder.received, decisions, done))
+        work = sum(a.reasoner.work for a in agents.values() if isinstance(a, Agent))
         if world.recorder.done or state.step >= mission.horizon:
             break
         intents: dict[str, Point] = {u: d.move_to for u, d in decisions.items()}
