@@ -157,3 +157,12 @@ def test_a_plan_of_another_mission_is_the_same_coded_error_as_in_render(tmp_path
     expected = f"{plan_file}:1:1: E902 the plan is for mission 'bridge', not 'fly_home'"
     assert simulated.output.splitlines()[0] == expected
     assert rendered.output.splitlines()[0] == expected
+
+
+def test_a_hypothesis_repeated_over_steps_is_told_once_with_its_count():
+    # On the lossy link u1 waits while t2 fails to get through: the same lost
+    # transfer is hypothesized at every step of the wait.
+    r = runner.invoke(app, ["simulate", str(MISSIONS / "net_lossy_link.mission")])
+    assert r.exit_code == 0, r.output
+    assert "explains it by lost_transfer(hb,t2) at 3 steps" in r.output
+    assert "lost_transfer(hb,t2), lost_transfer(hb,t2)" not in r.output

@@ -246,6 +246,21 @@ def _hypotheses(explanation: Sequence[str]) -> list[str]:
     return sorted(explanation, key=_natural)
 
 
+def _explanation_text(explanation: Sequence[str]) -> str:
+    """The hypotheses in canonical order, one that recurs at several steps told once.
+
+    A lost transfer, for one, can be hypothesized at every step of a wait:
+    ``lost_transfer(hb,t2) at 3 steps`` rather than the same term three times.
+    """
+    hyps = _hypotheses(explanation)
+    if not hyps:
+        return "nothing"
+    counts: dict[str, int] = {}
+    for h in hyps:
+        counts[h] = counts.get(h, 0) + 1
+    return ", ".join(h if n == 1 else f"{h} at {n} steps" for h, n in counts.items())
+
+
 # -- plans in words ------------------------------------------------------------------------------
 
 
@@ -636,8 +651,7 @@ def story(
                     StoryLine(step, "unexpected", u, f"{u} {said}", details=tuple(unexpected))
                 )
             if explanation is not None:
-                hyps = _hypotheses(explanation)
-                said = ", ".join(hyps) if hyps else "nothing"
+                said = _explanation_text(explanation)
                 lines.append(StoryLine(step, "explanation", u, f"{u} explains it by {said}"))
             notes = _note_lines(mission, u, a["note"], step) if a.get("note") else []
             fallback = any(n.kind == "lost-link" for n in notes)
