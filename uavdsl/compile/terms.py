@@ -3,10 +3,11 @@
 Every value that comes from a mission file reaches the ASP program only through
 this module, so nothing in a mission file can become ASP code:
 
-* a name that is a plain ASP constant (``[a-z][A-Za-z0-9_]*`` and not the
-  keyword ``not``) becomes that constant, which keeps the facts readable
-  (``uav(u1).``);
-* any other legal name (``U1``, ``_x``, ``not``) becomes an ASP string
+* a name that is a plain ASP constant (``[a-z][A-Za-z0-9_]*``, not the
+  keyword ``not`` and not one of the constants the program itself defines,
+  :data:`RESERVED_CONSTANTS`) becomes that constant, which keeps the facts
+  readable (``uav(u1).``);
+* any other legal name (``U1``, ``_x``, ``not``, ``imax``) becomes an ASP string
   (``uav("U1").``). Mission names match ``[A-Za-z_][A-Za-z0-9_]*``, so a
   string never needs escaping; the clingo API escapes it anyway.
 * a location ``(x, y)`` becomes the tuple term ``(x,y)``.
@@ -17,6 +18,8 @@ names map to the same term. Answer-set symbols are read back with the clingo
 
     >>> str(name_term("u1")), str(name_term("U1")), str(name_term("not"))
     ('u1', '"U1"', '"not"')
+    >>> str(name_term("imax"))
+    '"imax"'
     >>> symbol_name(name_term("U1"))
     'U1'
     >>> symbol_point(point_term((3, -4)))
@@ -33,6 +36,7 @@ from uavdsl.model import Point
 
 __all__ = [
     "ASP_KEYWORDS",
+    "RESERVED_CONSTANTS",
     "TermError",
     "name_term",
     "point_term",
@@ -44,7 +48,14 @@ __all__ = [
 ASP_KEYWORDS = frozenset({"not"})
 """Lowercase words that the gringo lexer does not read as constants."""
 
+RESERVED_CONSTANTS = frozenset({"imax", "imin", "istop"})
+"""Constants that a compiled program or clingo's ``<incmode>`` library defines with
+``#const``: ``#const imax=51.`` would turn a fact ``target(imax).`` into
+``target(51).``, so a mission name spelled like one of them becomes a string.
+Any ``#const`` the compiler emits must be listed here."""
+
 _CONSTANT = re.compile(r"[a-z][A-Za-z0-9_]*")
+_NOT_CONSTANTS = ASP_KEYWORDS | RESERVED_CONSTANTS
 
 
 class TermError(ValueError):
@@ -53,7 +64,7 @@ class TermError(ValueError):
 
 def name_term(name: str) -> clingo.Symbol:
     """The ASP term of a mission name: a constant when that is legal, else a string."""
-    if _CONSTANT.fullmatch(name) and name not in ASP_KEYWORDS:
+    if _CONSTANT.fullmatch(name) and name not in _NOT_CONSTANTS:
         return clingo.Function(name)
     return clingo.String(name)
 
