@@ -121,7 +121,7 @@ def test_read_plan_locates_what_is_wrong_in_the_file(tmp_path, content, where, m
 def test_read_plan_refuses_a_missing_file_and_an_oversized_one(tmp_path, monkeypatch) -> None:
     with pytest.raises(MissionError, match="cannot read"):
         read_plan(tmp_path / "absent.json")
-    monkeypatch.setattr("uavdsl.plan.MAX_FILE_BYTES", 10)
+    monkeypatch.setattr("uavdsl.limits.MAX_PLAN_BYTES", 10)
     (tmp_path / "big.json").write_text(json.dumps(sample_plan().to_dict()))
     with pytest.raises(MissionError, match="too large"):
         read_plan(tmp_path / "big.json")

@@ -21,6 +21,10 @@ __all__ = [
     "MAX_INT_DIGITS",
     "MAX_RADIO_PAIRS",
     "MAX_POSITION_CELLS",
+    "MAX_PLAN_BYTES",
+    "MAX_YAML_BYTES",
+    "MAX_TRACE_BYTES",
+    "MAX_DOCUMENT_DEPTH",
 ]
 
 MAX_FILE_BYTES = 8 * 1024 * 1024
@@ -53,3 +57,17 @@ MAX_POSITION_CELLS = 3_000_000
 Only locations a UAV can have reached by that step count (breadth-first
 distance from its start), so large maps with short horizons stay plannable.
 """
+
+# -- plan and trace documents (uavdsl.documents) -------------------------------------
+
+MAX_PLAN_BYTES = MAX_FILE_BYTES
+"""Largest plan document read (``--plan``, ``check FILE PLAN``); bigger files are refused."""
+
+MAX_YAML_BYTES = 1024 * 1024
+"""Largest YAML plan document: reading YAML costs seconds per MiB, JSON far less."""
+
+MAX_TRACE_BYTES = 64 * 1024 * 1024
+"""Largest simulation trace read (``render --trace``); the whole trace is embedded in a replay."""
+
+MAX_DOCUMENT_DEPTH = 32
+"""Deepest nesting of lists and mappings in a plan or trace document (a plan needs 5)."""

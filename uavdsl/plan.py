@@ -25,21 +25,18 @@ in ``docs/plan-format.md``::
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
-import yaml
-
+from uavdsl import documents, limits
 from uavdsl.diagnostics import Diagnostic, MissionError, Rule, Span
-from uavdsl.limits import MAX_FILE_BYTES
 from uavdsl.model import Point
 
 __all__ = [
     "PLAN_FORMAT",
+    "OBJECTIVES",
     "BAD_PLAN",
     "RULES",
     "TargetMetrics",
@@ -51,6 +48,9 @@ __all__ = [
 
 PLAN_FORMAT = "uavdsl-plan/1"
 
+OBJECTIVES = ("length", "staleness")
+"""What a plan may optimise: the mission language's ``optimize`` vocabulary."""
+
 BAD_PLAN = "E901"
 
 RULES: tuple[Rule, ...] = (
@@ -61,9 +61,13 @@ RULES: tuple[Rule, ...] = (
         bad="uavdsl simulate m.mission --plan notes.txt",
         good="uavdsl plan m.mission -o plan.json && uavdsl simulate m.mission --plan plan.json",
         explanation="Every command that takes `--plan` (`check`, `simulate`, `render`) reads "
-        "it the same way: at most MAX_FILE_BYTES of UTF-8 text, JSON when it starts with "
-        "`{` or `[`, YAML otherwise, in the format `uavdsl-plan/1`. The diagnostic points "
-        "at the offending line of the plan file where the parser can tell.",
+        "it the same way: a regular file (never a device or a FIFO) of at most "
+        "`MAX_PLAN_BYTES` of UTF-8 text, JSON when it starts with `{` or `[`, YAML "
+        "otherwise (no aliases), nested at most `MAX_DOCUMENT_DEPTH` deep, in the format "
+        "`uavdsl-plan/1` read strictly: `optimal` is `true` or `false`, `objectives` a "
+        "list of `length` and `staleness`, steps and coordinates integers within the "
+        "documented limits. The diagnostic points at the offending line of the plan "
+        "file where the parser can tell.",
     ),
 )
 """The plan document's diagnostic codes (collected by :mod:`uavdsl.checks.catalogue`)."""
@@ -119,13 +123,22 @@ class Metrics:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> Metrics:
+        """Read ``metrics`` of a plan document; raises :class:`PlanFormatError`."""
+        d = documents
+        steps = (0, limits.MAX_HORIZON)
         try:
-            targets = {
-                str(t): TargetMetrics(_opt_int(m.get("taken")), _opt_int(m.get("received")))
-                for t, m in dict(data.get("targets") or {}).items()
-            }
-            return cls(targets=targets, length=_opt_int(data.get("length")))
-        except (AttributeError, TypeError, ValueError) as exc:
+            data = d.need_mapping(data, "metrics", 8)
+            targets = {}
+            entries = data.get("targets") or {}
+            for t, m in d.need_mapping(entries, "metrics targets", limits.MAX_STATEMENTS).items():
+                m = d.need_mapping(m, f"metrics of {t}", 8)
+                targets[t] = TargetMetrics(
+                    d.need_opt_int(m.get("taken"), f"{t} taken", *steps),
+                    d.need_opt_int(m.get("received"), f"{t} received", *steps),
+                )
+            length = d.need_opt_int(data.get("length"), "metrics length", *steps)
+            return cls(targets=targets, length=length)
+        except d.DocumentError as exc:
             raise PlanFormatError(f"bad metrics: {exc}") from None
 
 
@@ -182,57 +195,76 @@ class Plan:
 
     @classmethod
     def from_dict(cls, data: Any) -> Plan:
-        """Read a plan document; raises :class:`PlanFormatError` with a readable reason."""
+        """Read a plan document; raises :class:`PlanFormatError` with a readable reason.
+
+        The reading is strict (``docs/plan-format.md``): ``optimal`` is a bool,
+        ``objectives`` a list drawn from :data:`OBJECTIVES`, steps and coordinates
+        are integers within the documented limits, and each action's ``step`` is
+        its index.
+        """
+        try:
+            return cls._read(data)
+        except documents.DocumentError as exc:
+            raise PlanFormatError(str(exc)) from None
+
+    @classmethod
+    def _read(cls, data: Any) -> Plan:
+        d = documents
         if not isinstance(data, Mapping):
             raise PlanFormatError("a plan document is a mapping at the top level")
         if data.get("format") != PLAN_FORMAT:
-            raise PlanFormatError(f"'format' must be {PLAN_FORMAT!r}, got {data.get('format')!r}")
-        try:
-            paths: dict[str, tuple[Point, ...]] = {}
-            for uav, entry in dict(data["uavs"]).items():
-                here = _point(entry["start"])
-                path = [here]
-                for i, act in enumerate(entry.get("actions") or []):
-                    if int(act["step"]) != i:
-                        raise PlanFormatError(f"uav {uav}: action {i} has step {act['step']}")
-                    if act["action"] == "move":
-                        here = _point(act["to"])
-                    elif act["action"] != "stay":
-                        raise PlanFormatError(f"uav {uav}: unknown action {act['action']!r}")
-                    path.append(here)
-                paths[str(uav)] = tuple(path)
-            return cls(
-                mission=str(data["mission"]),
-                strategy=str(data["strategy"]),
-                optimal=bool(data["optimal"]),
-                paths=paths,
-                metrics=Metrics.from_dict(data.get("metrics") or {}),
-                objectives=tuple(str(o) for o in data.get("objectives") or ("length", "staleness")),
-                extra=dict(data.get("extra") or {}),
+            raise PlanFormatError(
+                f"'format' must be {PLAN_FORMAT!r}, got {d.quoted(data.get('format'))}"
             )
-        except PlanFormatError:
-            raise
-        except KeyError as exc:
-            raise PlanFormatError(f"missing field {exc}") from None
-        except (TypeError, ValueError, AttributeError) as exc:
-            raise PlanFormatError(f"malformed plan document: {type(exc).__name__}: {exc}") from None
+        paths: dict[str, tuple[Point, ...]] = {}
+        uavs = d.need_mapping(d.need(data, "uavs", "the plan"), "uavs", limits.MAX_UAVS)
+        for uav, entry in uavs.items():
+            d.need_str(uav, "a UAV name")
+            paths[uav] = _path(uav, entry)
+        objectives = d.need_list(
+            data.get("objectives", list(OBJECTIVES)), "objectives", len(OBJECTIVES)
+        )
+        for o in objectives:
+            if o not in OBJECTIVES:
+                raise PlanFormatError(
+                    f"objectives: {d.quoted(o)} is not one of {', '.join(OBJECTIVES)}"
+                )
+        if len(set(objectives)) != len(objectives):
+            raise PlanFormatError("objectives: each objective is listed once")
+        plan = cls(
+            mission=d.need_str(d.need(data, "mission", "the plan"), "mission"),
+            strategy=d.need_str(d.need(data, "strategy", "the plan"), "strategy"),
+            optimal=d.need_bool(d.need(data, "optimal", "the plan"), "optimal"),
+            paths=paths,
+            metrics=Metrics.from_dict(data.get("metrics") or {}),
+            objectives=tuple(objectives),
+            extra=d.need_mapping(data.get("extra") or {}, "extra", 64),
+        )
+        if "steps" in data:  # derived from the paths: only its type is checked
+            d.need_int(data["steps"], "steps", 0, limits.MAX_HORIZON)
+        return plan
 
 
-def _point(value: Any) -> Point:
-    if not isinstance(value, list | tuple) or len(value) != 2:
-        raise PlanFormatError(f"a location is [x, y], got {value!r}")
-    x, y = value
-    if not all(type(v) is int for v in (x, y)):  # bool is an int subclass: refuse it
-        raise PlanFormatError(f"a location is [x, y] with integers, got {value!r}")
-    return (x, y)
-
-
-def _opt_int(value: Any) -> int | None:
-    if value is None:
-        return None
-    if isinstance(value, bool) or not isinstance(value, int):
-        raise ValueError(f"expected an integer or null, got {value!r}")
-    return value
+def _path(uav: str, entry: Any) -> tuple[Point, ...]:
+    """The locations of one UAV at steps ``0..``, from its ``start`` and ``actions``."""
+    d = documents
+    where = f"uav {uav}"
+    entry = d.need_mapping(entry, where, 8)
+    here = d.need_point(d.need(entry, "start", where), f"{where} start")
+    path = [here]
+    actions = d.need_list(entry.get("actions") or [], f"{where} actions", limits.MAX_HORIZON)
+    for i, act in enumerate(actions):
+        w = f"{where} action {i}"
+        act = d.need_mapping(act, w, 8)
+        if d.need_int(d.need(act, "step", w), f"{w} step", 0, limits.MAX_HORIZON) != i:
+            raise PlanFormatError(f"{where}: action {i} has step {act['step']}")
+        kind = d.need(act, "action", w)
+        if kind == "move":
+            here = d.need_point(d.need(act, "to", w), f"{w} to")
+        elif kind != "stay":
+            raise PlanFormatError(f"{w}: unknown action {d.quoted(kind)}")
+        path.append(here)
+    return tuple(path)
 
 
 def read_plan(path: str | os.PathLike[str]) -> Plan:
@@ -240,39 +272,18 @@ def read_plan(path: str | os.PathLike[str]) -> Plan:
 
     Raises :class:`~uavdsl.diagnostics.MissionError` with one ``E901``
     diagnostic located in the file (and the file's text in ``sources``) when it
-    cannot be read, is larger than ``MAX_FILE_BYTES``, is not UTF-8, does not
-    parse, or does not follow the format.
+    cannot be read (not a regular file, larger than ``MAX_PLAN_BYTES``, not
+    UTF-8), does not parse, nests deeper than ``MAX_DOCUMENT_DEPTH``, or does
+    not follow the format (:mod:`uavdsl.documents` reads it).
     """
     name = os.fspath(path)
-
-    def fail(message: str, line: int = 1, column: int = 1, text: str | None = None):
-        where = Span.point(name, line, column)
-        return MissionError([Diagnostic(BAD_PLAN, message, where)], {name: text} if text else None)
-
+    text: str | None = None
     try:
-        size = Path(name).stat().st_size
-        if size > MAX_FILE_BYTES:
-            raise fail(f"plan file too large ({size} bytes > {MAX_FILE_BYTES})")
-        data = Path(name).read_bytes()
-    except OSError as exc:
-        raise fail(f"cannot read the plan: {exc.strerror or exc}") from None
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        line = data.count(b"\n", 0, exc.start) + 1
-        column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
-        raise fail("the plan is not UTF-8 text", line, column) from None
-    try:
-        is_json = text.lstrip().startswith(("{", "["))
-        document = json.loads(text) if is_json else yaml.safe_load(text)
-    except json.JSONDecodeError as exc:
-        raise fail(f"not valid JSON: {exc.msg}", exc.lineno, exc.colno, text) from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line, column = (mark.line + 1, mark.column + 1) if mark else (1, 1)
-        problem = getattr(exc, "problem", None) or exc
-        raise fail(f"not valid YAML: {problem}", line, column, text) from None
-    try:
-        return Plan.from_dict(document)
+        text = documents.read_text(name, limits.MAX_PLAN_BYTES, "the plan")
+        return Plan.from_dict(documents.parse_document(text))
+    except documents.DocumentError as exc:
+        where, message = Span.point(name, exc.line, exc.column), exc.message
     except PlanFormatError as exc:
-        raise fail(f"not a plan document: {exc}", text=text) from None
+        where, message = Span.point(name), f"not a plan document: {exc}"
+    sources = {name: text} if text is not None else None
+    raise MissionError([Diagnostic(BAD_PLAN, message, where)], sources)

@@ -85,10 +85,30 @@ def _width(s: str) -> int:
     )
 
 
+_SNIPPET_CHARS = 120
+"""Longest source line shown whole; a longer one is cut to this many characters around the span."""
+_SNIPPET_BEFORE = 40
+"""Characters of a cut line shown before the span's start."""
+
+
 def _snippet(line: str, span: Span, number_width: int) -> list[str]:
-    """The source line and a caret line under the span (at least one caret)."""
+    """The source line and a caret line under the span (at least one caret).
+
+    A line longer than :data:`_SNIPPET_CHARS` (a minified JSON document, a
+    generated mission) is shown as a window around the span, ``...`` marking
+    what is cut, so one diagnostic stays a few lines long.
+    """
     start = span.column - 1
     end = span.end_column - 1 if span.end_line == span.line else len(line)
+    cut_before = cut_after = ""
+    if len(line) > _SNIPPET_CHARS:
+        first = max(0, min(start, len(line)) - _SNIPPET_BEFORE)
+        last = first + _SNIPPET_CHARS
+        cut_before = "..." if first > 0 else ""
+        cut_after = "..." if last < len(line) else ""
+        line = line[first:last]
+        start, end = start - first + len(cut_before), min(end, last) - first + len(cut_before)
+        line = cut_before + line + cut_after
     shown = [_display(c) for c in line]
     pad = _width("".join(shown[:start])) + max(0, start - len(line))
     carets = max(1, _width("".join(shown[start:end])))

@@ -64,12 +64,23 @@ def load_mission(path: Path) -> Mission:
         raise CannotRun(f"{path}: cannot read the mission: {exc}") from None
 
 
-def load_plan(path: Path) -> Plan:
-    """The plan document at ``path``; its located problem becomes a :class:`CannotRun`."""
+def load_plan(path: Path, mission: Mission | None = None) -> Plan:
+    """The plan document at ``path``; its located problem becomes a :class:`CannotRun`.
+
+    With ``mission``, the plan must also be one that can run in it (``E902``:
+    the same structural check as ``uavdsl check``), as ``simulate --plan`` needs.
+    """
     try:
-        return read_plan(path)
+        plan = read_plan(path)
     except MissionError as exc:
         raise CannotRun(render_diagnostics(exc.diagnostics, exc.sources)) from None
+    if mission is not None:
+        from uavdsl.render.inputs import plan_problems
+
+        problems = plan_problems(plan, mission, str(path), structure=True)
+        if problems:
+            raise CannotRun(render_diagnostics(problems))
+    return plan
 
 
 def exit_cannot_run(exc: CannotRun | str) -> NoReturn:

@@ -254,7 +254,7 @@ def _picture(
     plan: Plan | None = None
     if plan_file is not None:
         plan = read_plan(plan_file)
-        problems = plan_problems(plan, mission, str(plan_file))
+        problems = plan_problems(plan, mission, str(plan_file), structure=True)
         if problems:
             raise _Stop(problems)
     elif strategy is not None or simulate:

@@ -140,8 +140,11 @@ def simulate_command(
         typer.Option("--plan", metavar="PLAN", help="A plan document (JSON or YAML) to run."),
     ] = None,
     strategy: Annotated[
-        Strategy, typer.Option("--strategy", help="Plan first with this strategy (no --plan).")
-    ] = Strategy.AWARE,
+        Strategy | None,
+        typer.Option(
+            "--strategy", help="Plan first with this strategy (default aware; not with --plan)."
+        ),
+    ] = None,
     no_replan: Annotated[
         bool, typer.Option("--no-replan", help="Execute the plan blindly: agents never reason.")
     ] = False,
@@ -162,14 +165,16 @@ def simulate_command(
 ) -> None:
     """Simulate a mission: agents observe, explain surprises and replan (spec section 6)."""
     try:
+        if plan_file is not None and strategy is not None:
+            raise CannotRun("uavdsl simulate: give either --plan or --strategy, not both")
         mission = load_mission(mission_file)
         if plan_file is not None:
-            plan = load_plan(plan_file)
+            plan = load_plan(plan_file, mission)
         else:
             from uavdsl.solve.planner import NoPlan, plan_mission
 
             try:
-                plan = plan_mission(mission, strategy.value).plan
+                plan = plan_mission(mission, (strategy or Strategy.AWARE).value).plan
             except NoPlan as exc:
                 raise CannotRun(f"{mission_file}: no initial plan: {exc.message}") from None
         report = simulate(mission, plan, replan=not no_replan, seed=seed, time_limit=time_limit)

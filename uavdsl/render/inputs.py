@@ -11,13 +11,14 @@ from __future__ import annotations
 
 import os
 from collections.abc import Mapping
-from pathlib import Path
 
+from uavdsl import documents
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.model import Mission
 from uavdsl.plan import Plan, read_plan
 from uavdsl.render.codes import BAD_TRACE, PLAN_MISMATCH
 from uavdsl.render.trace import MAX_TRACE_BYTES, Trace, parse_trace
+from uavdsl.world.check import structural_problems
 
 __all__ = ["InputError", "read_plan", "read_trace", "plan_problems"]
 
@@ -29,31 +30,27 @@ class InputError(MissionError):
         super().__init__(diagnostics, sources)
 
 
-def _read_text(path: str | os.PathLike[str], code: str, limit: int) -> str:
+def _read_text(path: str | os.PathLike[str], code: str, limit: int, what: str) -> str:
+    """The text of a regular file of at most ``limit`` bytes (see :mod:`uavdsl.documents`)."""
     name = os.fspath(path)
     try:
-        size = Path(name).stat().st_size
-        if size > limit:
-            raise InputError(
-                [Diagnostic(code, f"file too large ({size} bytes > {limit})", Span.point(name))]
-            )
-        data = Path(name).read_bytes()
-    except OSError as exc:
-        raise InputError(
-            [Diagnostic(code, f"cannot read: {exc.strerror or exc}", Span.point(name))]
-        ) from None
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        line = data.count(b"\n", 0, exc.start) + 1
-        column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
-        raise InputError(
-            [Diagnostic(code, "not UTF-8 text", Span.point(name, line, column))]
-        ) from None
+        return documents.read_text(name, limit, what)
+    except documents.DocumentError as exc:
+        where = Span.point(name, exc.line, exc.column)
+        raise InputError([Diagnostic(code, exc.message, where)]) from None
 
 
-def plan_problems(plan: Plan, mission: Mission, file: str) -> list[Diagnostic]:
-    """Why ``plan`` cannot be drawn over ``mission`` (``E902``); empty when it can."""
+def plan_problems(
+    plan: Plan, mission: Mission, file: str, *, structure: bool = False
+) -> list[Diagnostic]:
+    """Why ``plan`` cannot be drawn over ``mission`` (``E902``); empty when it can.
+
+    A plan of another mission, or one that moves UAVs the mission does not
+    have. With ``structure``, also a plan that ``check`` finds structurally
+    broken (a missing UAV, a wrong start, a teleport, a location off the
+    lattice, a path past the horizon:
+    :func:`~uavdsl.world.check.structural_problems`), which cannot be run.
+    """
     here = Span.point(file)
     if plan.mission != mission.name:
         return [
@@ -62,6 +59,11 @@ def plan_problems(plan: Plan, mission: Mission, file: str) -> list[Diagnostic]:
                 f"the plan is for mission {plan.mission!r}, not {mission.name!r}",
                 here,
             )
+        ]
+    if structure:
+        return [
+            Diagnostic(PLAN_MISMATCH, f"{p.code} {p.name}: {p.message}", here)
+            for p in structural_problems(mission, plan)
         ]
     unknown = sorted(set(plan.paths) - set(mission.uavs))
     if unknown:
@@ -78,7 +80,7 @@ def plan_problems(plan: Plan, mission: Mission, file: str) -> list[Diagnostic]:
 def read_trace(path: str | os.PathLike[str]) -> Trace:
     """A simulation trace (``docs/trace-format.md``), or ``E903`` at the line that is wrong."""
     name = os.fspath(path)
-    text = _read_text(name, BAD_TRACE, MAX_TRACE_BYTES)
+    text = _read_text(name, BAD_TRACE, MAX_TRACE_BYTES, "the trace")
     try:
         return parse_trace(text, name)
     except MissionError as exc:

@@ -10,11 +10,11 @@ that the trace belongs to the mission it is drawn over.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from uavdsl import documents, limits
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.model import Mission, Point
 from uavdsl.render.codes import BAD_TRACE, TRACE_MISMATCH
@@ -22,7 +22,7 @@ from uavdsl.render.codes import BAD_TRACE, TRACE_MISMATCH
 __all__ = ["TRACE_FORMAT", "MAX_TRACE_BYTES", "Trace", "parse_trace", "trace_problems"]
 
 TRACE_FORMAT = "uavdsl-trace/1"
-MAX_TRACE_BYTES = 64 * 1024 * 1024
+MAX_TRACE_BYTES = limits.MAX_TRACE_BYTES
 """Largest trace read; the whole trace is embedded in the replay page."""
 
 UAV_STATUSES = ("active", "aborted", "lost", "diverted", "done")
@@ -75,14 +75,17 @@ def _kind_name(kind: type | tuple[type, ...]) -> str:
 
 
 def _point(value: Any, where: str) -> list[int]:
-    ok = (
-        isinstance(value, list)
-        and len(value) == 2
-        and all(isinstance(c, int) and not isinstance(c, bool) for c in value)
-    )
-    if not ok:
-        raise _Bad(f"{where}: a location is [x, y] with integers, got {value!r:.60}")
-    return [value[0], value[1]]
+    try:
+        return list(documents.need_point(value, where))
+    except documents.DocumentError as exc:
+        raise _Bad(exc.message) from None
+
+
+def _int(value: Any, where: str, low: int, high: int) -> int:
+    try:
+        return documents.need_int(value, where, low, high)
+    except documents.DocumentError as exc:
+        raise _Bad(exc.message) from None
 
 
 def _names(value: Any, where: str) -> list[str]:
@@ -113,7 +116,7 @@ def _header(obj: Any) -> dict[str, Any]:
         "format": TRACE_FORMAT,
         "mission": _need(obj, "mission", str, "header"),
         "strategy": obj.get("strategy") if isinstance(obj.get("strategy"), str) else None,
-        "seed": obj.get("seed"),
+        "seed": None if obj.get("seed") is None else _int(obj["seed"], "header seed", 0, 2**32 - 1),
         "base": {
             "name": _need(base, "name", str, "header base"),
             "at": _point(base.get("at"), "header base"),
@@ -125,7 +128,8 @@ def _header(obj: Any) -> dict[str, Any]:
     }
     for key in ("horizon", "radio_range", "move_range", "sensing_range"):
         value = obj.get(key)
-        header[key] = value if isinstance(value, int) and not isinstance(value, bool) else None
+        in_range = type(value) is int and 0 <= value <= limits.MAX_RANGE
+        header[key] = value if in_range else None
     plan = obj.get("plan") or {}
     if not isinstance(plan, dict):
         raise _Bad("header: 'plan' maps each UAV to its path")
@@ -152,7 +156,7 @@ def _pairs(value: Any, where: str) -> list[list[str]]:
 def _step(obj: Any, expected: int) -> dict[str, Any]:
     if not isinstance(obj, dict):
         raise _Bad("a step line is a JSON object")
-    step = _need(obj, "step", int, "step line")
+    step = _int(_need(obj, "step", int, "step line"), "step line: 'step'", 0, limits.MAX_HORIZON)
     if step != expected:
         raise _Bad(f"expected step {expected} here, got step {step} (steps are in order from 0)")
     where = f"step {step}"
@@ -178,9 +182,9 @@ def _step(obj: Any, expected: int) -> dict[str, Any]:
         raise _Bad(f"{where}: 'holders' maps radio nodes to targets")
     received = obj.get("received") or {}
     if not isinstance(received, dict) or not all(
-        isinstance(v, int) and not isinstance(v, bool) for v in received.values()
+        type(v) is int and 0 <= v <= limits.MAX_HORIZON for v in received.values()
     ):
-        raise _Bad(f"{where}: 'received' maps targets to steps")
+        raise _Bad(f"{where}: 'received' maps targets to steps (0..{limits.MAX_HORIZON})")
     contact = obj.get("contact") or []
     if not isinstance(contact, list):
         raise _Bad(f"{where}: 'contact' is a list of groups")
@@ -222,9 +226,13 @@ def _events(value: Any, where: str) -> list[dict[str, Any]]:
             "kind": _need(ev, "kind", str, where + " event"),
             "subjects": _names(ev.get("subjects", []), where + " event subjects"),
         }
-        for extra in ("place", "pair"):
-            if extra in ev:
-                entry[extra] = ev[extra]
+        if "place" in ev:
+            entry["place"] = _point(ev["place"], where + " event place")
+        if "pair" in ev:
+            pair = ev["pair"]
+            if not (isinstance(pair, list) and len(pair) == 2):
+                raise _Bad(f"{where}: an event pair is [[x, y], [x, y]]")
+            entry["pair"] = [_point(p, where + " event pair") for p in pair]
         out.append(entry)
     return out
 
@@ -271,20 +279,22 @@ def parse_trace(text: str, file: str) -> Trace:
     steps: list[dict[str, Any]] = []
     lines: list[int] = []
     summary: dict[str, Any] | None = None
-    for number, raw in enumerate(text.splitlines(), start=1):
+    for number, raw in documents.json_lines(text):
         if not raw.strip():
             continue
         try:
             try:
-                obj = json.loads(raw)
-            except json.JSONDecodeError as exc:
-                raise _Bad(f"not JSON: {exc.msg}", exc.colno) from None
+                obj = documents.parse_json(raw)
+            except documents.DocumentError as exc:
+                raise _Bad(exc.message.replace("not valid JSON", "not JSON"), exc.column) from None
             if summary is not None:
                 raise _Bad("nothing may follow the summary line")
             if header is None:
                 header = _header(obj)
             elif isinstance(obj, dict) and "summary" in obj:
                 summary = _summary(obj)
+            elif len(steps) > limits.MAX_HORIZON:
+                raise _Bad(f"a trace has at most {limits.MAX_HORIZON + 1} step lines (MAX_HORIZON)")
             else:
                 steps.append(_step(obj, len(steps)))
                 lines.append(number)

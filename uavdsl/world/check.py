@@ -23,7 +23,7 @@ from uavdsl.plan import Metrics, Plan
 from uavdsl.world.metrics import evaluate
 from uavdsl.world.network import NETWORK_MODELS
 
-__all__ = ["PROBLEM_NAMES", "PlanProblem", "PlanCheck", "check_plan"]
+__all__ = ["PROBLEM_NAMES", "PlanProblem", "PlanCheck", "check_plan", "structural_problems"]
 
 PROBLEM_NAMES: dict[str, str] = {
     "P101": "wrong-start",
@@ -200,6 +200,25 @@ def _mismatches(claimed: Metrics, predicted: Metrics) -> list[str]:
     return found
 
 
+def structural_problems(mission: Mission, plan: Plan) -> list[PlanProblem]:
+    """Why ``plan`` cannot be executed in ``mission`` at all (``P103``-``P106``); empty if it can.
+
+    What ``simulate --plan`` and ``render --plan`` check before they run a plan:
+    a teleporting or off-lattice plan is refused, as ``check`` reports it.
+    """
+    problems: list[PlanProblem] = []
+    for uav in plan.paths:
+        if uav not in mission.uavs:
+            problems.append(PlanProblem("P103", f"the plan moves {uav}, not a UAV of the mission"))
+    for uav in mission.uavs:
+        path = plan.paths.get(uav)
+        if not path:
+            problems.append(PlanProblem("P104", f"the plan has no path for {uav}", uav))
+        else:
+            problems.extend(_capped(_path_problems(mission, uav, path)))
+    return problems
+
+
 def check_plan(mission: Mission, plan: Plan) -> PlanCheck:
     """Check ``plan`` against ``mission``; see the module docstring for what is checked."""
     problems: list[PlanProblem] = []
@@ -214,15 +233,7 @@ def check_plan(mission: Mission, plan: Plan) -> PlanCheck:
                 f"unknown strategy {plan.strategy!r}; expected one of {', '.join(NETWORK_MODELS)}",
             )
         )
-    for uav in plan.paths:
-        if uav not in mission.uavs:
-            problems.append(PlanProblem("P103", f"the plan moves {uav}, not a UAV of the mission"))
-    for uav in mission.uavs:
-        path = plan.paths.get(uav)
-        if not path:
-            problems.append(PlanProblem("P104", f"the plan has no path for {uav}", uav))
-        else:
-            problems.extend(_capped(_path_problems(mission, uav, path)))
+    problems.extend(structural_problems(mission, plan))
 
     paths = {
         u: tuple(p[: mission.horizon + 1]) for u, p in plan.paths.items() if u in mission.uavs and p
