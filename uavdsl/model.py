@@ -125,6 +125,9 @@ class Mission:
     description: str | None = None
     spans: Mapping[str, Span] = field(default_factory=dict, compare=False)
     """Where each name was declared, for diagnostics of later stages."""
+    files: tuple[str, ...] = field(default=(), compare=False)
+    """Every file the mission was read from (the root, then its includes), as named in
+    spans; commands refuse to write their outputs over any of them."""
 
     @property
     def radio_nodes(self) -> tuple[str, ...]:

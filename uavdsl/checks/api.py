@@ -14,6 +14,7 @@ the loader) all stay roots.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import stat
 from collections.abc import Iterable, Mapping, Sequence
@@ -221,4 +222,4 @@ def load_checked(path: str | os.PathLike[str]) -> Mission:
     result = check(loaded)
     if result.mission is None:
         raise CheckedMissionError(result.errors, loaded.sources)
-    return result.mission
+    return dataclasses.replace(result.mission, files=tuple(loaded.sources))

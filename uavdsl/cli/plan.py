@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import enum
 import json
-import shutil
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -20,7 +19,7 @@ import typer
 import yaml
 
 from uavdsl.cli.app import app
-from uavdsl.cli.common import CannotRun, exit_cannot_run, load_mission
+from uavdsl.cli.common import CannotRun, check_output, exit_cannot_run, load_mission, write_output
 from uavdsl.compile import STRATEGIES, compile_mission
 from uavdsl.model import Mission
 from uavdsl.plan import Metrics, Plan
@@ -41,6 +40,10 @@ class StrategyChoice(enum.StrEnum):
     OPTIMISTIC = "optimistic"
     UNAWARE = "unaware"
     ALL = "all"
+
+
+PLAN_EXTENSIONS = (".json", ".yaml", ".yml")
+"""What ``plan -o`` writes: the plan document as JSON or YAML."""
 
 
 class PlanFormat(enum.StrEnum):
@@ -68,7 +71,8 @@ def compile_command(
     if strategy is StrategyChoice.ALL:
         exit_cannot_run("uavdsl compile: --strategy all is for 'plan'; pick one strategy")
     try:
-        program = compile_mission(load_mission(mission_file), strategy.value)
+        mission = load_mission(mission_file)
+        program = compile_mission(mission, strategy.value)
     except CannotRun as exc:
         exit_cannot_run(exc)
     if output is None:
@@ -78,12 +82,20 @@ def compile_command(
             typer.echo(f"%   {module}")
         return
     command = program.clingo_command(str(output))
+    files = {
+        "instance.lp": program.facts,
+        **{module.name: module.read_bytes() for module in program.modules},
+        "README.txt": _readme(program.mission, program.strategy, command),
+    }
+    inputs = [*mission.files, *program.modules]
     try:
+        for name in files:
+            check_output(output / name, inputs=inputs)
         output.mkdir(parents=True, exist_ok=True)
-        (output / "instance.lp").write_text(program.facts, encoding="utf-8")
-        for module in program.modules:
-            shutil.copyfile(module, output / module.name)
-        (output / "README.txt").write_text(_readme(program.mission, program.strategy, command))
+        for name, data in files.items():
+            write_output(output / name, data, inputs=inputs)
+    except CannotRun as exc:
+        exit_cannot_run(exc)
     except OSError as exc:
         exit_cannot_run(f"{output}: cannot write the program: {exc}")
     typer.echo(f"wrote {output}/instance.lp and {len(program.modules)} modules; run:\n  {command}")
@@ -147,6 +159,8 @@ def plan_command(
     """
     try:
         mission = load_mission(mission_file)
+        if output is not None:
+            check_output(output, inputs=mission.files, extensions=PLAN_EXTENSIONS)
     except CannotRun as exc:
         exit_cannot_run(exc)
     show = _progress_printer(sys.stderr.isatty() if progress is None else progress)
@@ -175,9 +189,11 @@ def plan_command(
     if output is not None:
         fmt = _format_for(output, output_format)
         try:
-            output.write_text(_serialize(document, fmt), encoding="utf-8")
-        except OSError as exc:
-            exit_cannot_run(f"{output}: cannot write the plan: {exc}")
+            write_output(
+                output, _serialize(document, fmt), inputs=mission.files, extensions=PLAN_EXTENSIONS
+            )
+        except CannotRun as exc:
+            exit_cannot_run(exc)
     if output_format is PlanFormat.TEXT:
         typer.echo(text, nl=False)
     else:

@@ -18,6 +18,7 @@ from typing import Annotated
 import typer
 
 from uavdsl.cli.app import app
+from uavdsl.cli.common import CannotRun, check_output, exit_cannot_run, write_output
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.model import Mission
 from uavdsl.plan import Plan
@@ -124,7 +125,7 @@ def _check_options(
         raise bad("--step needs something that moves: --plan, --strategy, --trace or --simulate")
 
 
-def _write(output: str | None, data: str | bytes) -> None:
+def _write(output: str | None, data: str | bytes, inputs: list[str | Path]) -> None:
     if output in (None, "-"):
         if isinstance(data, bytes):
             sys.stdout.buffer.write(data)
@@ -132,13 +133,7 @@ def _write(output: str | None, data: str | bytes) -> None:
         else:
             typer.echo(data, nl=False)
         return
-    try:
-        if isinstance(data, bytes):
-            Path(output).write_bytes(data)
-        else:
-            Path(output).write_text(data, encoding="utf-8")
-    except OSError as exc:
-        raise _stop(codes.BAD_OUTPUT, f"cannot write: {exc.strerror or exc}", output) from None
+    write_output(output, data, inputs=inputs, extensions=KINDS)
 
 
 def _echo_stop(stop: _Stop) -> None:
@@ -212,6 +207,9 @@ def render_command(
             step=step is not None,
         )
         mission = _load_mission(mission_file)
+        inputs = [*mission.files, *(f for f in (plan_file, trace_file) if f is not None)]
+        if output not in (None, "-"):
+            check_output(output, inputs=inputs, extensions=KINDS)
         data = _picture(
             mission,
             kind,
@@ -225,7 +223,9 @@ def render_command(
             time_limit=time_limit,
             png_backend=png_backend.value,
         )
-        _write(output, data)
+        _write(output, data, inputs)
+    except CannotRun as exc:
+        exit_cannot_run(exc)
     except MissionError as exc:
         _echo_stop(_Stop(list(exc.diagnostics), exc.sources))
         raise typer.Exit(EXIT_CANNOT_RUN) from None

@@ -16,13 +16,24 @@ import typer
 import yaml
 
 from uavdsl.cli.app import app
-from uavdsl.cli.common import CannotRun, exit_cannot_run, load_mission, load_plan
+from uavdsl.cli.common import (
+    CannotRun,
+    check_output,
+    exit_cannot_run,
+    load_mission,
+    load_plan,
+    write_output,
+)
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Metrics
 from uavdsl.runtime.report import SimulationReport, StepRecord, trace_lines
 from uavdsl.runtime.simulation import DEFAULT_TIME_LIMIT, PlanMismatch, simulate
 
 __all__ = ["simulate_command", "format_report_text"]
+
+
+TRACE_EXTENSIONS = (".jsonl", ".ndjson")
+"""What ``--trace`` writes: JSON Lines (docs/trace-format.md)."""
 
 
 class OutputFormat(enum.StrEnum):
@@ -168,6 +179,9 @@ def simulate_command(
         if plan_file is not None and strategy is not None:
             raise CannotRun("uavdsl simulate: give either --plan or --strategy, not both")
         mission = load_mission(mission_file)
+        inputs = [*mission.files, *([plan_file] if plan_file is not None else [])]
+        if trace is not None:
+            check_output(trace, inputs=inputs, extensions=TRACE_EXTENSIONS)
         if plan_file is not None:
             plan = load_plan(plan_file, mission)
         else:
@@ -183,10 +197,11 @@ def simulate_command(
     except PlanMismatch as exc:
         exit_cannot_run(f"{plan_file}: {exc}")
     if trace is not None:
+        text = "".join(line + "\n" for line in trace_lines(report))
         try:
-            trace.write_text("".join(line + "\n" for line in trace_lines(report)), encoding="utf-8")
-        except OSError as exc:
-            exit_cannot_run(f"{trace}: cannot write the trace: {exc}")
+            write_output(trace, text, inputs=inputs, extensions=TRACE_EXTENSIONS)
+        except CannotRun as exc:
+            exit_cannot_run(exc)
     if output is OutputFormat.TEXT:
         typer.echo(format_report_text(report))
     elif output is OutputFormat.JSON:

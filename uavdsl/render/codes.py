@@ -75,10 +75,17 @@ RULES: tuple[Rule, ...] = (
     Rule(
         BAD_OUTPUT,
         "unsupported-output",
-        "The output's extension or the combination of options asks for a picture "
+        "The output cannot be written: its extension is not one the command writes, it is "
+        "a file the command reads, or the combination of options asks for a picture "
         "that render cannot make.",
         bad="uavdsl render m.mission -o replay.html  # a replay needs --trace or --simulate",
         good="uavdsl render m.mission --trace run.jsonl -o replay.html",
+        explanation="Every command that writes a file (`plan -o`, `simulate --trace`, "
+        "`render -o`, `compile -o`) refuses an extension it does not write and any "
+        "output that is one of its inputs (the mission, a file it includes, a plan or "
+        "trace it reads, through symbolic or hard links), and writes atomically: a "
+        "temporary file in the same directory, then a rename, so an interrupted run "
+        "leaves the old file whole.",
     ),
     Rule(
         NO_PLANNER,
