@@ -25,6 +25,8 @@ __all__ = [
     "MAX_YAML_BYTES",
     "MAX_TRACE_BYTES",
     "MAX_DOCUMENT_DEPTH",
+    "MAX_SEED",
+    "MAX_TIME_LIMIT",
 ]
 
 MAX_FILE_BYTES = 8 * 1024 * 1024
@@ -71,3 +73,11 @@ MAX_TRACE_BYTES = 64 * 1024 * 1024
 
 MAX_DOCUMENT_DEPTH = 32
 """Deepest nesting of lists and mappings in a plan or trace document (a plan needs 5)."""
+
+# -- command-line options (uavdsl.cli.options) ---------------------------------------
+
+MAX_SEED = 2**32 - 1
+"""Largest ``--seed``: clingo's seeds are unsigned 32-bit integers."""
+
+MAX_TIME_LIMIT = 24 * 60 * 60.0
+"""Largest ``--time-limit`` in seconds (a day); a limit is also finite and positive."""

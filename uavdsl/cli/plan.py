@@ -18,6 +18,7 @@ from typing import Annotated, Any
 import typer
 import yaml
 
+from uavdsl.cli import options
 from uavdsl.cli.app import app
 from uavdsl.cli.common import CannotRun, check_output, exit_cannot_run, load_mission, write_output
 from uavdsl.compile import STRATEGIES, compile_mission
@@ -134,7 +135,11 @@ def plan_command(
     ] = StrategyChoice.AWARE,
     time_limit: Annotated[
         float | None,
-        typer.Option("--time-limit", min=0.0, help="Seconds per strategy; then the best so far."),
+        typer.Option(
+            "--time-limit",
+            callback=options.time_limit,
+            help="Seconds per strategy; then the best so far.",
+        ),
     ] = None,
     output_format: Annotated[
         PlanFormat, typer.Option("--format", help="Output format on stdout.")

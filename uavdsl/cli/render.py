@@ -17,6 +17,7 @@ from typing import Annotated
 
 import typer
 
+from uavdsl.cli import options
 from uavdsl.cli.app import app
 from uavdsl.cli.common import CannotRun, check_output, exit_cannot_run, write_output
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
@@ -169,7 +170,12 @@ def render_command(
     ] = None,
     step: Annotated[
         int | None,
-        typer.Option("--step", metavar="N", help="A snapshot of step N (needs a plan or a trace)."),
+        typer.Option(
+            "--step",
+            metavar="N",
+            callback=options.step,
+            help="A snapshot of step N (needs a plan or a trace).",
+        ),
     ] = None,
     trace_file: Annotated[
         Path | None,
@@ -181,10 +187,17 @@ def render_command(
             "--simulate", help="Simulate the plan (--plan, or planned with --strategy) and draw it."
         ),
     ] = False,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the simulation.")] = 0,
+    seed: Annotated[
+        int, typer.Option("--seed", callback=options.seed, help="Seed of the simulation.")
+    ] = 0,
     time_limit: Annotated[
         float | None,
-        typer.Option("--time-limit", metavar="S", help="Seconds for the planner and each agent."),
+        typer.Option(
+            "--time-limit",
+            metavar="S",
+            callback=options.time_limit,
+            help="Seconds for the planner and each agent.",
+        ),
     ] = None,
     png_backend: Annotated[
         PngBackend, typer.Option("--png-backend", help="How to rasterize a .png.")

@@ -15,6 +15,7 @@ from typing import Annotated
 import typer
 import yaml
 
+from uavdsl.cli import options
 from uavdsl.cli.app import app
 from uavdsl.cli.common import (
     CannotRun,
@@ -159,7 +160,9 @@ def simulate_command(
     no_replan: Annotated[
         bool, typer.Option("--no-replan", help="Execute the plan blindly: agents never reason.")
     ] = False,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the network and solver.")] = 0,
+    seed: Annotated[
+        int, typer.Option("--seed", callback=options.seed, help="Seed of the network and solver.")
+    ] = 0,
     output: Annotated[
         OutputFormat, typer.Option("--format", help="Report format.")
     ] = OutputFormat.TEXT,
@@ -171,7 +174,11 @@ def simulate_command(
     ] = None,
     time_limit: Annotated[
         float,
-        typer.Option("--time-limit", min=0.01, help="Seconds allowed to each reasoning call."),
+        typer.Option(
+            "--time-limit",
+            callback=options.time_limit,
+            help="Seconds allowed to each reasoning call.",
+        ),
     ] = DEFAULT_TIME_LIMIT,
 ) -> None:
     """Simulate a mission: agents observe, explain surprises and replan (spec section 6)."""

@@ -21,6 +21,7 @@ __all__ = [
     "NO_PNG_BACKEND",
     "BAD_OUTPUT",
     "NO_PLANNER",
+    "BAD_OPTION",
     "RULES",
 ]
 
@@ -31,6 +32,7 @@ STEP_OUT_OF_RANGE = "E905"
 NO_PNG_BACKEND = "E906"
 BAD_OUTPUT = "E907"
 NO_PLANNER = "E908"
+BAD_OPTION = "E909"
 
 RULES: tuple[Rule, ...] = (
     Rule(
@@ -94,5 +96,16 @@ RULES: tuple[Rule, ...] = (
         "is too large to plan).",
         bad="uavdsl render m.mission --strategy aware -o plan.svg  # horizon too short",
         good="uavdsl render m.mission --plan plan.json -o plan.svg",
+    ),
+    Rule(
+        BAD_OPTION,
+        "bad-option-value",
+        "A command-line option has a value outside its documented range (every command).",
+        bad="uavdsl simulate m.mission --seed 4294967296 --time-limit inf",
+        good="uavdsl simulate m.mission --seed 7 --time-limit 5",
+        explanation="`uavdsl/cli/options.py` checks every option's range in one place: "
+        "`--seed` is an integer in 0..`MAX_SEED` (2^32 - 1), `--time-limit` a finite "
+        "number of seconds greater than 0 and at most `MAX_TIME_LIMIT` (86400), `--step` "
+        "an integer in 0..`MAX_HORIZON`.",
     ),
 )
