@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import json as _json
 import os
+import re
 import unicodedata
 import urllib.parse
 from collections.abc import Callable, Iterable, Mapping
@@ -32,6 +33,7 @@ from uavdsl.diagnostics import Diagnostic, Severity, Span
 
 __all__ = [
     "text",
+    "escape_controls",
     "json",
     "github",
     "sarif",
@@ -44,6 +46,24 @@ __all__ = [
 INFORMATION_URI = "https://github.com/uavdsl/uavdsl"
 SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
 _TAB = "    "
+
+
+_CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069\ufffe\uffff]")
+
+
+def escape_controls(s: str) -> str:
+    """``s`` with every control character shown as an escape (``\\x1b``), newlines and tabs kept.
+
+    Whatever a diagnostic quotes from user input (a file name from the command
+    line, an include path) reaches a terminal or a CI log: an escape sequence
+    in it must be shown, not obeyed.
+    """
+    return _CONTROL.sub(_escape, s) if _CONTROL.search(s) else s
+
+
+def _escape(found: re.Match[str]) -> str:
+    code = ord(found.group())
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
 
 
 def _ordered(diagnostics: Iterable[Diagnostic]) -> list[Diagnostic]:
@@ -131,14 +151,14 @@ def text(diagnostics: Iterable[Diagnostic], sources: Mapping[str, str] | None = 
     for d in _ordered(diagnostics):
         spans = [d.span, *(s for _, s in d.notes)]
         width = max(len(str(s.line)) for s in spans)
-        out = [f"{_location(d.span)}: {d.code} {d.message}"]
+        out = [escape_controls(f"{_location(d.span)}: {d.code} {d.message}")]
         line = _source_line(sources, d.span)
         if line is not None:
             out += _snippet(line, d.span, width)
         if d.help:
-            out.append(f"{' ' * width} = help: {d.help}")
+            out.append(escape_controls(f"{' ' * width} = help: {d.help}"))
         for message, span in d.notes:
-            out.append(f"{' ' * width} = note: {message}: {_location(span)}")
+            out.append(escape_controls(f"{' ' * width} = note: {message}: {_location(span)}"))
             note_line = _source_line(sources, span)
             if note_line is not None:
                 out += _snippet(note_line, span, width)
@@ -180,8 +200,9 @@ def json(diagnostics: Iterable[Diagnostic], sources: Mapping[str, str] | None = 
 
 
 def _escape_data(s: str) -> str:
-    """Escape a workflow command's message (GitHub's rules for command data)."""
-    return s.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+    """Escape a workflow command's message (GitHub's rules for command data, controls shown)."""
+    escaped = s.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+    return escape_controls(escaped)
 
 
 def _escape_property(s: str) -> str:

@@ -46,6 +46,8 @@ __all__ = [
     "exit_cannot_run",
     "check_output",
     "write_output",
+    "OutputClosed",
+    "guarded",
 ]
 
 BAD_OUTPUT = "E907"
@@ -100,8 +102,10 @@ def load_plan(path: Path, mission: Mission | None = None) -> Plan:
 
 
 def exit_cannot_run(exc: CannotRun | str) -> NoReturn:
-    """Print the reason on stderr and exit with :data:`EXIT_CANNOT_RUN`."""
-    typer.echo(str(exc), err=True)
+    """Print the reason on stderr (control characters shown escaped) and exit with 2."""
+    from uavdsl.checks.formats import escape_controls
+
+    typer.echo(escape_controls(str(exc)), err=True)
     raise typer.Exit(EXIT_CANNOT_RUN)
 
 
@@ -189,3 +193,41 @@ def _mode_for(name: str) -> int:
         umask = os.umask(0)
         os.umask(umask)
         return 0o666 & ~umask
+
+
+class OutputClosed(Exception):
+    """Standard output cannot be written (a closed pipe, a full disk): not a bug in uavdsl.
+
+    Deliberately not an ``OSError``, so that neither Click's quiet exit on a
+    broken pipe nor a command's handling of its own file errors takes it for
+    something else; :func:`uavdsl.cli.app.main` turns it into one line and exit 2.
+    """
+
+    def __init__(self, error: OSError) -> None:
+        super().__init__((error.strerror or str(error)).lower())
+
+
+class guarded:  # noqa: N801 - used like a function: sys.stdout = guarded(sys.stdout)
+    """A stream whose write and flush raise :class:`OutputClosed` instead of ``OSError``."""
+
+    def __init__(self, stream: object) -> None:
+        self._stream = stream
+
+    def write(self, data):  # type: ignore[no-untyped-def]
+        try:
+            return self._stream.write(data)  # type: ignore[attr-defined]
+        except OSError as exc:
+            raise OutputClosed(exc) from None
+
+    def flush(self) -> None:
+        try:
+            self._stream.flush()  # type: ignore[attr-defined]
+        except OSError as exc:
+            raise OutputClosed(exc) from None
+
+    @property
+    def buffer(self) -> guarded:
+        return guarded(self._stream.buffer)  # type: ignore[attr-defined]
+
+    def __getattr__(self, name: str):  # type: ignore[no-untyped-def]
+        return getattr(self._stream, name)

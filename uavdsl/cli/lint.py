@@ -16,8 +16,9 @@ from typing import Annotated
 import typer
 
 from uavdsl.checks.api import Report, analyze
-from uavdsl.checks.formats import RENDERERS
+from uavdsl.checks.formats import RENDERERS, escape_controls
 from uavdsl.cli.app import app
+from uavdsl.cli.common import OutputClosed
 
 __all__ = ["OutputFormat", "validate", "lint", "exit_code", "summary"]
 
@@ -67,7 +68,7 @@ def exit_code(report: Report, *, strict: bool = False) -> int:
 def _run(paths: list[str], fmt: OutputFormat, *, with_lint: bool, strict: bool) -> int:
     report = analyze(paths, lint=with_lint)
     for problem in report.problems:
-        typer.echo(f"uavdsl: error: {problem.path}: {problem.reason}", err=True)
+        typer.echo(escape_controls(f"uavdsl: error: {problem.path}: {problem.reason}"), err=True)
     typer.echo(RENDERERS[fmt.value](report.diagnostics, report.sources), nl=False)
     if fmt is OutputFormat.text and report.files:
         typer.echo(summary(report), err=True)
@@ -78,6 +79,8 @@ def _guarded(paths: list[str], fmt: OutputFormat, *, with_lint: bool, strict: bo
     """Run, turning any unexpected exception into exit 2 with a one-line message."""
     try:
         code = _run(paths, fmt, with_lint=with_lint, strict=strict)
+    except OutputClosed:
+        raise  # a closed or full stdout is not a bug: main() says so in one line
     except Exception as exc:  # noqa: BLE001 - the last line of defence, by design
         typer.echo(f"uavdsl: internal error: {type(exc).__name__}: {exc}", err=True)
         typer.echo(

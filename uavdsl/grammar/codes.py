@@ -1,6 +1,6 @@
 """The diagnostic codes of stage 1 (reading, parsing, including): E0xx.
 
-E001-E006 are about the bytes and tokens of a file, E010-E019 about syntax,
+E001-E007 are about the bytes and tokens of a file, E010-E019 about syntax,
 E020-E025 about includes. The catalogue (:mod:`uavdsl.checks.catalogue`)
 collects :data:`RULES` with the other stages' rules; ``docs/diagnostics.md``
 and the SARIF rules are generated from it.
@@ -82,6 +82,19 @@ RULES: tuple[Rule, ...] = (
         bad=_with("relay " + "r" * 70 + " at (0, 6)"),
         good=_with("relay r1 at (0, 6)"),
         explanation="Names are limited to `MAX_NAME_LENGTH` characters.",
+    ),
+    Rule(
+        "E007",
+        "control-character",
+        "The file contains a control character that mission text may not contain.",
+        bad=VALID_MISSION.replace("mission m", 'mission m "the \x1b[31mred\x1b[0m team"'),
+        good=VALID_MISSION.replace("mission m", 'mission m "the red team"'),
+        explanation="Mission text may contain tabs, newlines and carriage returns, and form "
+        "feeds between tokens; no other C0 control character, no DEL, no C1 control, "
+        "neither U+FFFE nor U+FFFF, and no bidirectional override or isolate "
+        "(U+202A-U+202E, U+2066-U+2069). They would reach terminal output as escape "
+        "sequences, make SVG ill-formed, or make a line read differently from how it "
+        "parses. The diagnostic points at the first one.",
     ),
     Rule(
         "E010",

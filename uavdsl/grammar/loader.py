@@ -6,7 +6,11 @@ returns a :class:`LoadedMission` whose ``diagnostics`` say what went wrong.
 
 Reading rules (see ``docs/language.md``): a file larger than
 ``MAX_FILE_BYTES`` is refused before it is read; a NUL byte or many control
-characters mean a binary file; the text must be UTF-8 (a BOM is accepted).
+characters mean a binary file; the text must be UTF-8 (a BOM is accepted);
+any other control character (a form feed outside white space, ESC, DEL, C1,
+U+FFFE/U+FFFF, bidirectional overrides) is refused at its position (E007),
+so nothing a mission says can reach a terminal, an SVG or a replay as a
+control sequence.
 
 Include rules: ``include "PATH"`` is resolved relative to the directory of the
 including file as it was named (like C's ``#include``); the path must be
@@ -22,6 +26,7 @@ from __future__ import annotations
 
 import errno
 import os
+import re
 import stat
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -33,7 +38,14 @@ from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.grammar import ast
 from uavdsl.grammar.parser import parse
 
-__all__ = ["LoadedMission", "load", "load_text", "decode_source", "display_path"]
+__all__ = [
+    "LoadedMission",
+    "load",
+    "load_text",
+    "decode_source",
+    "control_character_problem",
+    "display_path",
+]
 
 _BOM = "\ufeff"
 _CONTROL_SHARE = 0.10
@@ -78,6 +90,10 @@ def load_text(text: str, path: str = "<text>") -> LoadedMission:
     """
     loader = _Loader(path)
     loader.sources[path] = text
+    problem = control_character_problem(text, path)
+    if problem is not None:
+        loader.diagnostics.append(problem)
+        return loader.result([])
     statements = loader.parse_text(text, path, is_root=True)
     for statement in statements:
         if isinstance(statement, ast.IncludeDecl):
@@ -123,7 +139,66 @@ def decode_source(data: bytes, path: str) -> tuple[str | None, Diagnostic | None
             Span(path, line, column, line, column + 1),
             help="save the file as UTF-8",
         )
-    return text.removeprefix(_BOM), None
+    text = text.removeprefix(_BOM)
+    return text, control_character_problem(text, path)
+
+
+_FORBIDDEN = re.compile(
+    "[\x00-\x08\x0b\x0e-\x1f\x7f-\x9f\ufffe\uffff\u202a-\u202e\u2066-\u2069\x0c]"
+)
+"""Characters a mission may not contain: C0 controls other than tab, newline and CR,
+DEL, C1 controls, the noncharacters U+FFFE and U+FFFF, and the bidirectional
+overrides and isolates (which can make a line read differently from how it
+parses). A form feed is allowed between tokens only (the grammar's white space),
+not inside a string, where it would reach SVG and terminal output."""
+
+_NAMES = {
+    0x1B: "ESC",
+    0x7F: "DEL",
+    0x0C: "form feed",
+    0xFFFE: "a noncharacter",
+    0xFFFF: "a noncharacter",
+}
+
+
+def control_character_problem(text: str, path: str) -> Diagnostic | None:
+    """``E007`` at the first character :data:`_FORBIDDEN` allows nowhere (linear, C speed)."""
+    for found in _FORBIDDEN.finditer(text):
+        pos = found.start()
+        line_start = text.rfind("\n", 0, pos) + 1
+        if text[pos] == "\f" and not _inside_string(text[line_start:pos]):
+            continue  # white space between tokens
+        code = ord(text[pos])
+        what = _NAMES.get(code) or (
+            "a bidirectional control" if code >= 0x202A else "a control character"
+        )
+        line = text.count("\n", 0, pos) + 1
+        column = pos - line_start + 1
+        return Diagnostic(
+            "E007",
+            f"{what} (U+{code:04X}) is not allowed in mission text",
+            Span(path, line, column, line, column + 1),
+            help="delete it; a description or include path is plain text on one line",
+        )
+    return None
+
+
+def _inside_string(prefix: str) -> bool:
+    """Whether the end of ``prefix`` (the start of a line) is inside a string literal."""
+    inside = escaped = False
+    for ch in prefix:
+        if inside:
+            if escaped:
+                escaped = False
+            elif ch == "\\":
+                escaped = True
+            elif ch == '"':
+                inside = False
+        elif ch == '"':
+            inside = True
+        elif ch == "#":
+            return False  # a comment: nothing after it is a string
+    return inside
 
 
 def _byte_position(data: bytes, offset: int) -> tuple[int, int]:
