@@ -27,6 +27,9 @@ __all__ = [
     "MAX_DOCUMENT_DEPTH",
     "MAX_SEED",
     "MAX_TIME_LIMIT",
+    "MAX_TOTAL_BYTES",
+    "MAX_LATTICE_POINTS",
+    "MAX_DIAGNOSTICS_PER_FILE",
 ]
 
 MAX_FILE_BYTES = 8 * 1024 * 1024
@@ -81,3 +84,15 @@ MAX_SEED = 2**32 - 1
 
 MAX_TIME_LIMIT = 24 * 60 * 60.0
 """Largest ``--time-limit`` in seconds (a day); a limit is also finite and positive."""
+
+# -- the front end, across files and lattices -----------------------------------------
+
+MAX_TOTAL_BYTES = 16 * 1024 * 1024
+"""Largest total size of a mission's files (the root and every include), checked while loading."""
+
+MAX_LATTICE_POINTS = 2_000_000
+"""Points that a mission's ``waypoints`` lattices may generate in total, overlaps counted:
+building the locations costs this much even when the lattices overlap into few."""
+
+MAX_DIAGNOSTICS_PER_FILE = 200
+"""Diagnostics shown per file by every output format; the rest are counted in one closing line."""

@@ -31,6 +31,7 @@ STAGE_MODULES: tuple[str, ...] = (
     "uavdsl.checks.codes",
     "uavdsl.plan",
     "uavdsl.render.codes",
+    "uavdsl.checks.formats",
 )
 """Modules exposing ``RULES: tuple[Rule, ...]``; a later stage appends its module here."""
 

@@ -189,7 +189,8 @@ RULES: tuple[Rule, ...] = (
         _m(*_BASIC, "horizon 500"),
         "Coordinates beyond MAX_ABS_COORDINATE, ranges beyond MAX_RANGE, a horizon "
         "beyond MAX_HORIZON, more than MAX_UAVS UAVs, more than MAX_LOCATIONS locations "
-        "or more than MAX_STATEMENTS statements. Lattice sizes are computed from their "
+        "or more than MAX_STATEMENTS statements, or lattices generating more than "
+        "MAX_LATTICE_POINTS points in total. Lattice sizes are computed from their "
         "bounds before any waypoint is built.",
     ),
     Rule(

@@ -1,6 +1,8 @@
 """Renderers: one function per output format, all from the same list of diagnostics.
 
-None of them knows any rule; the rule names and descriptions they show come from
+None of them knows any rule (but their own, ``E910``: every format shows at most
+``MAX_DIAGNOSTICS_PER_FILE`` diagnostics per file, then one that counts the
+rest); the rule names and descriptions they show come from
 :mod:`uavdsl.checks.catalogue`. Every renderer returns a string (the CLI prints
 it), is deterministic, and accepts diagnostics in any order (it sorts them).
 
@@ -27,9 +29,9 @@ import urllib.parse
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import PurePath
 
-from uavdsl import __version__
+from uavdsl import __version__, limits
 from uavdsl.checks.catalogue import catalogue, default_severity
-from uavdsl.diagnostics import Diagnostic, Severity, Span
+from uavdsl.diagnostics import Diagnostic, Rule, Severity, Span
 
 __all__ = [
     "text",
@@ -41,6 +43,8 @@ __all__ = [
     "FORMATS",
     "INFORMATION_URI",
     "SARIF_SCHEMA",
+    "TOO_MANY",
+    "RULES",
 ]
 
 INFORMATION_URI = "https://github.com/uavdsl/uavdsl"
@@ -66,8 +70,61 @@ def _escape(found: re.Match[str]) -> str:
     return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
 
 
+TOO_MANY = "E910"
+
+RULES: tuple[Rule, ...] = (
+    Rule(
+        TOO_MANY,
+        "too-many-diagnostics",
+        "More diagnostics than `MAX_DIAGNOSTICS_PER_FILE` in one file: the rest are counted.",
+        bad="uavdsl lint generated.mission  # 300000 errors",
+        good="uavdsl lint generated.mission  # fix the first ones, then run again",
+        explanation="Every output format (text, json, github, sarif) shows at most "
+        "`MAX_DIAGNOSTICS_PER_FILE` (200) diagnostics per file, in order, then one "
+        "closing diagnostic saying how many more there are, so that a generated or "
+        "garbled file cannot produce megabytes of output. Exit codes and counts still "
+        "cover every diagnostic.",
+    ),
+)
+"""The renderers' own code (collected by :mod:`uavdsl.checks.catalogue`)."""
+
+
 def _ordered(diagnostics: Iterable[Diagnostic]) -> list[Diagnostic]:
-    return sorted(diagnostics, key=Diagnostic.sort_key)
+    """Sorted, at most ``MAX_DIAGNOSTICS_PER_FILE`` per file, each file's excess counted."""
+    cap = limits.MAX_DIAGNOSTICS_PER_FILE
+    shown: list[Diagnostic] = []
+    file: str | None = None
+    kept = 0
+    dropped: list[Diagnostic] = []
+    for d in [*sorted(diagnostics, key=Diagnostic.sort_key), None]:
+        if d is None or d.span.file != file:
+            if dropped:
+                shown.append(_more(dropped))
+            if d is None:
+                break
+            file, kept, dropped = d.span.file, 0, []
+        if kept < cap:
+            shown.append(d)
+            kept += 1
+        else:
+            dropped.append(d)
+    return shown
+
+
+def _more(dropped: list[Diagnostic]) -> Diagnostic:
+    errors = sum(1 for d in dropped if d.is_error)
+    counts = [
+        f"{n} {kind}{'s' if n != 1 else ''}"
+        for n, kind in ((errors, "error"), (len(dropped) - errors, "warning"))
+        if n
+    ]
+    return Diagnostic(
+        TOO_MANY,
+        f"{len(dropped)} more diagnostics in this file not shown ({', '.join(counts)}); "
+        f"at most {limits.MAX_DIAGNOSTICS_PER_FILE} are shown per file",
+        Span.point(dropped[0].span.file, dropped[0].span.line, dropped[0].span.column),
+        severity=Severity.ERROR if errors else Severity.WARNING,
+    )
 
 
 def _name(code: str) -> str:
@@ -78,14 +135,23 @@ def _name(code: str) -> str:
 # -- text ------------------------------------------------------------------------------
 
 
-def _source_line(sources: Mapping[str, str], span: Span) -> str | None:
-    src = sources.get(span.file)
-    if src is None:
-        return None
-    lines = src.split("\n")
-    if not 1 <= span.line <= len(lines):
-        return None
-    return lines[span.line - 1].removesuffix("\r")
+class _Lines:
+    """The lines of each source, split once per rendering (not once per diagnostic)."""
+
+    def __init__(self, sources: Mapping[str, str]) -> None:
+        self.sources = sources
+        self.split: dict[str, list[str]] = {}
+
+    def line(self, span: Span) -> str | None:
+        lines = self.split.get(span.file)
+        if lines is None:
+            src = self.sources.get(span.file)
+            if src is None:
+                return None
+            lines = self.split[span.file] = src.split("\n")
+        if not 1 <= span.line <= len(lines):
+            return None
+        return lines[span.line - 1].removesuffix("\r")
 
 
 def _display(ch: str) -> str:
@@ -146,20 +212,20 @@ def _location(span: Span) -> str:
 
 def text(diagnostics: Iterable[Diagnostic], sources: Mapping[str, str] | None = None) -> str:
     """Human-readable, ruff/rustc style; ``sources`` maps file paths to their text."""
-    sources = sources or {}
+    lines = _Lines(sources or {})
     blocks = []
     for d in _ordered(diagnostics):
         spans = [d.span, *(s for _, s in d.notes)]
         width = max(len(str(s.line)) for s in spans)
         out = [escape_controls(f"{_location(d.span)}: {d.code} {d.message}")]
-        line = _source_line(sources, d.span)
+        line = lines.line(d.span)
         if line is not None:
             out += _snippet(line, d.span, width)
         if d.help:
             out.append(escape_controls(f"{' ' * width} = help: {d.help}"))
         for message, span in d.notes:
             out.append(escape_controls(f"{' ' * width} = note: {message}: {_location(span)}"))
-            note_line = _source_line(sources, span)
+            note_line = lines.line(span)
             if note_line is not None:
                 out += _snippet(note_line, span, width)
         blocks.append("\n".join(out))

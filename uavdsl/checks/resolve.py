@@ -559,6 +559,20 @@ class _Checker:
                 seen.add(key)
                 lattices.append((s, size))
         bound = len(self.locations) + sum(size for _, size in lattices)
+        generated = 0
+        for lat, size in lattices:  # overlapping lattices cost their full size to build
+            generated += size
+            if generated > limits.MAX_LATTICE_POINTS:
+                self.locations_known = False
+                self.error(
+                    "E601",
+                    f"the waypoints lattices generate {generated} points in total (overlaps "
+                    f"counted), beyond the limit of {limits.MAX_LATTICE_POINTS} "
+                    "(MAX_LATTICE_POINTS)",
+                    lat.span,
+                    help="merge overlapping lattices, or use larger steps",
+                )
+                return
         for lat, _ in lattices:
             if not self.locations_known:
                 return

@@ -64,7 +64,8 @@ RULES: tuple[Rule, ...] = (
         bad="(a mission file of more than 8 MiB)",
         good=VALID_MISSION,
         explanation="Files larger than `MAX_FILE_BYTES` are refused from their size, "
-        "before any of them is read.",
+        "before any of them is read; so is an include that would bring the mission's "
+        "files together beyond `MAX_TOTAL_BYTES`.",
     ),
     Rule(
         "E005",
@@ -217,7 +218,8 @@ RULES: tuple[Rule, ...] = (
         bad="(a chain of more than 16 nested includes)",
         good="(a flatter include structure)",
         explanation="Limits: `MAX_INCLUDE_DEPTH` nested includes and `MAX_INCLUDED_FILES` "
-        "included files per mission.",
+        "included files per mission; once the files read hold more than "
+        "`MAX_STATEMENTS` statements, no further include is read.",
     ),
     Rule(
         "E024",

@@ -12,6 +12,11 @@ U+FFFE/U+FFFF, bidirectional overrides) is refused at its position (E007),
 so nothing a mission says can reach a terminal, an SVG or a replay as a
 control sequence.
 
+Limits across files are cumulative and checked while loading: the files of
+one mission total at most ``MAX_TOTAL_BYTES`` (E004, before the file that
+would pass it is read), and once the files read so far hold more than
+``MAX_STATEMENTS`` statements no further include is read (E023).
+
 Include rules: ``include "PATH"`` is resolved relative to the directory of the
 including file as it was named (like C's ``#include``); the path must be
 relative and end in ``.mission``; after resolving symbolic links it must stay
@@ -231,6 +236,9 @@ class _Loader:
         self.names: dict[str, str] = {}  # real path -> the name used in spans
         self.tree = ""  # the real directory that included files must stay inside
         self.file_count = 0
+        self.total_bytes = 0  # of every file read so far: MAX_TOTAL_BYTES
+        self.statement_count = 0  # parsed so far, across files: MAX_STATEMENTS
+        self.statements_reported = False
         self.unreadable_root: Diagnostic | None = None
 
     def report(
@@ -299,6 +307,15 @@ class _Loader:
                 where,
             )
             return None
+        if self.total_bytes + info.st_size > limits.MAX_TOTAL_BYTES:
+            self.report(
+                "E004",
+                f"`{shown}` would bring the mission's files to "
+                f"{self.total_bytes + info.st_size} bytes; the limit is {limits.MAX_TOTAL_BYTES} "
+                "(MAX_TOTAL_BYTES)",
+                where,
+            )
+            return None
         try:
             with open(path, "rb") as handle:
                 data = handle.read(limits.MAX_FILE_BYTES + 1)
@@ -308,6 +325,7 @@ class _Loader:
         if len(data) > limits.MAX_FILE_BYTES:  # the file grew after stat
             self.report("E004", f"`{shown}` is larger than {limits.MAX_FILE_BYTES} bytes", where)
             return None
+        self.total_bytes += len(data)
         text, problem = decode_source(data, shown)
         if text is not None:
             self.sources[shown] = text
@@ -322,6 +340,7 @@ class _Loader:
         except MissionError as error:
             self.diagnostics.extend(error.diagnostics)
             return []
+        self.statement_count += len(statements)
         if is_root and not statements:
             self.report(
                 "E003",
@@ -408,6 +427,16 @@ class _Loader:
                 where,
                 help="flatten the include chain",
             )
+            return []
+        if self.statement_count > limits.MAX_STATEMENTS:
+            if not self.statements_reported:  # once: every later include is skipped alike
+                self.statements_reported = True
+                self.report(
+                    "E023",
+                    f"the mission already has more than {limits.MAX_STATEMENTS} statements "
+                    f"(MAX_STATEMENTS); `{target}` and later includes are not read",
+                    where,
+                )
             return []
         if self.file_count >= limits.MAX_INCLUDED_FILES:
             self.report(
