@@ -42,6 +42,7 @@ from uavdsl import limits
 __all__ = [
     "DocumentError",
     "read_text",
+    "read_bytes",
     "parse_json",
     "parse_yaml",
     "parse_document",
@@ -88,18 +89,9 @@ def read_text(path: str | os.PathLike[str], limit: int, what: str = "the file") 
     if info.st_size > limit:
         raise DocumentError(f"file too large ({info.st_size} bytes > {limit})")
     try:
-        fd = os.open(name, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        data = read_bytes(name, limit)
     except OSError as exc:
         raise DocumentError(f"cannot read {what}: {_reason(exc)}") from None
-    try:
-        if not stat.S_ISREG(os.fstat(fd).st_mode):  # replaced after the stat above
-            raise DocumentError("is not a regular file (a device, a FIFO or a socket)")
-        with os.fdopen(fd, "rb", closefd=False) as handle:
-            data = handle.read(limit + 1)
-    except OSError as exc:
-        raise DocumentError(f"cannot read {what}: {_reason(exc)}") from None
-    finally:
-        os.close(fd)
     if len(data) > limit:  # the file grew after the stat
         raise DocumentError(f"file too large (more than {limit} bytes)")
     try:
@@ -108,6 +100,24 @@ def read_text(path: str | os.PathLike[str], limit: int, what: str = "the file") 
         line = data.count(b"\n", 0, exc.start) + 1
         column = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
         raise DocumentError("not UTF-8 text", line, column) from None
+
+
+def read_bytes(path: str, limit: int) -> bytes:
+    """At most ``limit + 1`` bytes of ``path``, opened without blocking and only if regular.
+
+    The caller has checked the file with ``os.stat``; this re-checks the opened
+    file itself, so a FIFO or device swapped in since cannot hang or flood the
+    reader. Raises :class:`DocumentError` for a file that is not regular any more,
+    ``OSError`` when it cannot be read. The mission loader reads files this way too.
+    """
+    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    try:
+        if not stat.S_ISREG(os.fstat(fd).st_mode):
+            raise DocumentError("is not a regular file (a device, a FIFO or a socket)")
+        with os.fdopen(fd, "rb", closefd=False) as handle:
+            return handle.read(limit + 1)
+    finally:
+        os.close(fd)
 
 
 def _reason(exc: BaseException) -> str:

@@ -131,15 +131,21 @@ def test_an_unreadable_directory_exits_2(files: Path, monkeypatch) -> None:
 
 
 def refuse_to_open(monkeypatch, name: str) -> None:
-    """Make ``open`` fail with "permission denied" for files whose path ends with ``name``."""
-    real_open = open
+    """Make ``open`` and ``os.open`` fail with "permission denied" for paths ending in ``name``."""
+    real_open, real_os_open = open, os.open
 
     def refuse(path, *args, **kwargs):
         if str(path).endswith(name):
             raise PermissionError(13, "Permission denied", str(path))
         return real_open(path, *args, **kwargs)
 
+    def refuse_fd(path, *args, **kwargs):
+        if str(path).endswith(name):
+            raise PermissionError(13, "Permission denied", str(path))
+        return real_os_open(path, *args, **kwargs)
+
     monkeypatch.setattr("builtins.open", refuse)
+    monkeypatch.setattr("os.open", refuse_fd)
 
 
 def test_an_unreadable_file_exits_2(files: Path, monkeypatch) -> None:

@@ -38,7 +38,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
 
-from uavdsl import limits
+from uavdsl import documents, limits
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.grammar import ast
 from uavdsl.grammar.parser import parse
@@ -317,8 +317,10 @@ class _Loader:
             )
             return None
         try:
-            with open(path, "rb") as handle:
-                data = handle.read(limits.MAX_FILE_BYTES + 1)
+            data = documents.read_bytes(path, limits.MAX_FILE_BYTES)
+        except documents.DocumentError:  # replaced by a FIFO or a device since the stat
+            unreadable("E024", f"`{shown}` is not a regular file")
+            return None
         except OSError as error:
             unreadable("E024", f"cannot read `{shown}`: {_reason(error)}")
             return None
