@@ -36,6 +36,7 @@ import typer
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.model import Mission
 from uavdsl.plan import Plan, read_plan
+from uavdsl.render.codes import BAD_OUTPUT
 
 __all__ = [
     "EXIT_CANNOT_RUN",
@@ -50,8 +51,6 @@ __all__ = [
     "guarded",
 ]
 
-BAD_OUTPUT = "E907"
-"""The code of an output that cannot be written (:mod:`uavdsl.render.codes` documents it)."""
 
 EXIT_CANNOT_RUN = 2
 """Exit code of every command that cannot run (bad mission file, unreadable input or output)."""

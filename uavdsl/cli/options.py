@@ -17,19 +17,16 @@ from typing import NoReturn
 import typer
 
 from uavdsl import limits
+from uavdsl.cli.common import EXIT_CANNOT_RUN
+from uavdsl.render.codes import BAD_OPTION
 
-__all__ = ["BAD_OPTION", "seed", "time_limit", "step"]
-
-BAD_OPTION = "E909"
-"""The code of an option value out of range (documented in :mod:`uavdsl.render.codes`)."""
-
-EXIT_BAD_OPTION = 2
+__all__ = ["seed", "time_limit", "step"]
 
 
 def _bad(param: typer.CallbackParam, value: object, rule: str) -> NoReturn:
     name = param.opts[0] if param.opts else str(param.name)
     typer.echo(f"uavdsl: error: {BAD_OPTION} {name} {rule}, got {value!r:.40}", err=True)
-    raise typer.Exit(EXIT_BAD_OPTION)
+    raise typer.Exit(EXIT_CANNOT_RUN)
 
 
 def seed(param: typer.CallbackParam, value: int | None) -> int | None:
