@@ -23,6 +23,15 @@ __all__ = [
     "MAX_POSITION_CELLS",
     "MAX_AGENT_CELLS",
     "MAX_REASONING_WORK",
+    "MAX_PLAN_BYTES",
+    "MAX_YAML_BYTES",
+    "MAX_TRACE_BYTES",
+    "MAX_DOCUMENT_DEPTH",
+    "MAX_SEED",
+    "MAX_TIME_LIMIT",
+    "MAX_TOTAL_BYTES",
+    "MAX_LATTICE_POINTS",
+    "MAX_DIAGNOSTICS_PER_FILE",
 ]
 
 MAX_FILE_BYTES = 8 * 1024 * 1024
@@ -88,3 +97,37 @@ locations). Once the agents together have spent this much, they stop reasoning a
 follow the mission's lost-link behaviour, and the report says so: the cost of a
 simulation is bounded whatever its events (each call is bounded by its conflict
 budget, ``uavdsl.runtime.reasoning.CONFLICT_BUDGET``)."""
+
+# -- plan and trace documents (uavdsl.documents) -------------------------------------
+
+MAX_PLAN_BYTES = MAX_FILE_BYTES
+"""Largest plan document read (``--plan``, ``check FILE PLAN``); bigger files are refused."""
+
+MAX_YAML_BYTES = 1024 * 1024
+"""Largest YAML plan document: reading YAML costs seconds per MiB, JSON far less."""
+
+MAX_TRACE_BYTES = 64 * 1024 * 1024
+"""Largest simulation trace read (``render --trace``); the whole trace is embedded in a replay."""
+
+MAX_DOCUMENT_DEPTH = 32
+"""Deepest nesting of lists and mappings in a plan or trace document (a plan needs 5)."""
+
+# -- command-line options (uavdsl.cli.options) ---------------------------------------
+
+MAX_SEED = 2**32 - 1
+"""Largest ``--seed``: clingo's seeds are unsigned 32-bit integers."""
+
+MAX_TIME_LIMIT = 24 * 60 * 60.0
+"""Largest ``--time-limit`` in seconds (a day); a limit is also finite and positive."""
+
+# -- the front end, across files and lattices -----------------------------------------
+
+MAX_TOTAL_BYTES = 16 * 1024 * 1024
+"""Largest total size of a mission's files (the root and every include), checked while loading."""
+
+MAX_LATTICE_POINTS = 2_000_000
+"""Points that a mission's ``waypoints`` lattices may generate in total, overlaps counted:
+building the locations costs this much even when the lattices overlap into few."""
+
+MAX_DIAGNOSTICS_PER_FILE = 200
+"""Diagnostics shown per file by every output format; the rest are counted in one closing line."""

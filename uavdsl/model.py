@@ -217,6 +217,9 @@ class Mission:
     lost_link: str = "return"
     """``return`` (to the base, the default) or ``hold``: what a UAV does when its radio
     is down or it finds no plan (``lost link hold|return``, docs/agents.md)."""
+    files: tuple[str, ...] = field(default=(), compare=False)
+    """Every file the mission was read from (the root, then its includes), as named in
+    spans; commands refuse to write their outputs over any of them."""
 
     @property
     def radio_nodes(self) -> tuple[str, ...]:

@@ -32,6 +32,7 @@ STAGE_MODULES: tuple[str, ...] = (
     "uavdsl.plan",
     "uavdsl.render.codes",
     "uavdsl.export.codes",
+    "uavdsl.checks.formats",
 )
 """Modules exposing ``RULES: tuple[Rule, ...]``; a later stage appends its module here."""
 

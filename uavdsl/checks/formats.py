@@ -1,6 +1,8 @@
 """Renderers: one function per output format, all from the same list of diagnostics.
 
-None of them knows any rule; the rule names and descriptions they show come from
+None of them knows any rule (but their own, ``E910``: every format shows at most
+``MAX_DIAGNOSTICS_PER_FILE`` diagnostics per file, then one that counts the
+rest); the rule names and descriptions they show come from
 :mod:`uavdsl.checks.catalogue`. Every renderer returns a string (the CLI prints
 it), is deterministic, and accepts diagnostics in any order (it sorts them).
 
@@ -21,17 +23,19 @@ from __future__ import annotations
 
 import json as _json
 import os
+import re
 import unicodedata
 import urllib.parse
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import PurePath
 
-from uavdsl import __version__
+from uavdsl import __version__, limits
 from uavdsl.checks.catalogue import catalogue, default_severity
-from uavdsl.diagnostics import Diagnostic, Severity, Span
+from uavdsl.diagnostics import Diagnostic, Rule, Severity, Span
 
 __all__ = [
     "text",
+    "escape_controls",
     "json",
     "github",
     "sarif",
@@ -39,6 +43,8 @@ __all__ = [
     "FORMATS",
     "INFORMATION_URI",
     "SARIF_SCHEMA",
+    "TOO_MANY",
+    "RULES",
 ]
 
 INFORMATION_URI = "https://github.com/uavdsl/uavdsl"
@@ -46,8 +52,79 @@ SARIF_SCHEMA = "https://json.schemastore.org/sarif-2.1.0.json"
 _TAB = "    "
 
 
+_CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069\ufffe\uffff]")
+
+
+def escape_controls(s: str) -> str:
+    """``s`` with every control character shown as an escape (``\\x1b``), newlines and tabs kept.
+
+    Whatever a diagnostic quotes from user input (a file name from the command
+    line, an include path) reaches a terminal or a CI log: an escape sequence
+    in it must be shown, not obeyed.
+    """
+    return _CONTROL.sub(_escape, s) if _CONTROL.search(s) else s
+
+
+def _escape(found: re.Match[str]) -> str:
+    code = ord(found.group())
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
+
+
+TOO_MANY = "E910"
+
+RULES: tuple[Rule, ...] = (
+    Rule(
+        TOO_MANY,
+        "too-many-diagnostics",
+        "More diagnostics than `MAX_DIAGNOSTICS_PER_FILE` in one file: the rest are counted.",
+        bad="uavdsl lint generated.mission  # 300000 errors",
+        good="uavdsl lint generated.mission  # fix the first ones, then run again",
+        explanation="Every output format (text, json, github, sarif) shows at most "
+        "`MAX_DIAGNOSTICS_PER_FILE` (200) diagnostics per file, in order, then one "
+        "closing diagnostic saying how many more there are, so that a generated or "
+        "garbled file cannot produce megabytes of output. Exit codes and counts still "
+        "cover every diagnostic.",
+    ),
+)
+"""The renderers' own code (collected by :mod:`uavdsl.checks.catalogue`)."""
+
+
 def _ordered(diagnostics: Iterable[Diagnostic]) -> list[Diagnostic]:
-    return sorted(diagnostics, key=Diagnostic.sort_key)
+    """Sorted, at most ``MAX_DIAGNOSTICS_PER_FILE`` per file, each file's excess counted."""
+    cap = limits.MAX_DIAGNOSTICS_PER_FILE
+    shown: list[Diagnostic] = []
+    file: str | None = None
+    kept = 0
+    dropped: list[Diagnostic] = []
+    for d in [*sorted(diagnostics, key=Diagnostic.sort_key), None]:
+        if d is None or d.span.file != file:
+            if dropped:
+                shown.append(_more(dropped))
+            if d is None:
+                break
+            file, kept, dropped = d.span.file, 0, []
+        if kept < cap:
+            shown.append(d)
+            kept += 1
+        else:
+            dropped.append(d)
+    return shown
+
+
+def _more(dropped: list[Diagnostic]) -> Diagnostic:
+    errors = sum(1 for d in dropped if d.is_error)
+    counts = [
+        f"{n} {kind}{'s' if n != 1 else ''}"
+        for n, kind in ((errors, "error"), (len(dropped) - errors, "warning"))
+        if n
+    ]
+    return Diagnostic(
+        TOO_MANY,
+        f"{len(dropped)} more diagnostics in this file not shown ({', '.join(counts)}); "
+        f"at most {limits.MAX_DIAGNOSTICS_PER_FILE} are shown per file",
+        Span.point(dropped[0].span.file, dropped[0].span.line, dropped[0].span.column),
+        severity=Severity.ERROR if errors else Severity.WARNING,
+    )
 
 
 def _name(code: str) -> str:
@@ -58,14 +135,23 @@ def _name(code: str) -> str:
 # -- text ------------------------------------------------------------------------------
 
 
-def _source_line(sources: Mapping[str, str], span: Span) -> str | None:
-    src = sources.get(span.file)
-    if src is None:
-        return None
-    lines = src.split("\n")
-    if not 1 <= span.line <= len(lines):
-        return None
-    return lines[span.line - 1].removesuffix("\r")
+class _Lines:
+    """The lines of each source, split once per rendering (not once per diagnostic)."""
+
+    def __init__(self, sources: Mapping[str, str]) -> None:
+        self.sources = sources
+        self.split: dict[str, list[str]] = {}
+
+    def line(self, span: Span) -> str | None:
+        lines = self.split.get(span.file)
+        if lines is None:
+            src = self.sources.get(span.file)
+            if src is None:
+                return None
+            lines = self.split[span.file] = src.split("\n")
+        if not 1 <= span.line <= len(lines):
+            return None
+        return lines[span.line - 1].removesuffix("\r")
 
 
 def _display(ch: str) -> str:
@@ -85,10 +171,30 @@ def _width(s: str) -> int:
     )
 
 
+_SNIPPET_CHARS = 120
+"""Longest source line shown whole; a longer one is cut to this many characters around the span."""
+_SNIPPET_BEFORE = 40
+"""Characters of a cut line shown before the span's start."""
+
+
 def _snippet(line: str, span: Span, number_width: int) -> list[str]:
-    """The source line and a caret line under the span (at least one caret)."""
+    """The source line and a caret line under the span (at least one caret).
+
+    A line longer than :data:`_SNIPPET_CHARS` (a minified JSON document, a
+    generated mission) is shown as a window around the span, ``...`` marking
+    what is cut, so one diagnostic stays a few lines long.
+    """
     start = span.column - 1
     end = span.end_column - 1 if span.end_line == span.line else len(line)
+    cut_before = cut_after = ""
+    if len(line) > _SNIPPET_CHARS:
+        first = max(0, min(start, len(line)) - _SNIPPET_BEFORE)
+        last = first + _SNIPPET_CHARS
+        cut_before = "..." if first > 0 else ""
+        cut_after = "..." if last < len(line) else ""
+        line = line[first:last]
+        start, end = start - first + len(cut_before), min(end, last) - first + len(cut_before)
+        line = cut_before + line + cut_after
     shown = [_display(c) for c in line]
     pad = _width("".join(shown[:start])) + max(0, start - len(line))
     carets = max(1, _width("".join(shown[start:end])))
@@ -106,20 +212,20 @@ def _location(span: Span) -> str:
 
 def text(diagnostics: Iterable[Diagnostic], sources: Mapping[str, str] | None = None) -> str:
     """Human-readable, ruff/rustc style; ``sources`` maps file paths to their text."""
-    sources = sources or {}
+    lines = _Lines(sources or {})
     blocks = []
     for d in _ordered(diagnostics):
         spans = [d.span, *(s for _, s in d.notes)]
         width = max(len(str(s.line)) for s in spans)
-        out = [f"{_location(d.span)}: {d.code} {d.message}"]
-        line = _source_line(sources, d.span)
+        out = [escape_controls(f"{_location(d.span)}: {d.code} {d.message}")]
+        line = lines.line(d.span)
         if line is not None:
             out += _snippet(line, d.span, width)
         if d.help:
-            out.append(f"{' ' * width} = help: {d.help}")
+            out.append(escape_controls(f"{' ' * width} = help: {d.help}"))
         for message, span in d.notes:
-            out.append(f"{' ' * width} = note: {message}: {_location(span)}")
-            note_line = _source_line(sources, span)
+            out.append(escape_controls(f"{' ' * width} = note: {message}: {_location(span)}"))
+            note_line = lines.line(span)
             if note_line is not None:
                 out += _snippet(note_line, span, width)
         blocks.append("\n".join(out))
@@ -160,8 +266,9 @@ def json(diagnostics: Iterable[Diagnostic], sources: Mapping[str, str] | None = 
 
 
 def _escape_data(s: str) -> str:
-    """Escape a workflow command's message (GitHub's rules for command data)."""
-    return s.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+    """Escape a workflow command's message (GitHub's rules for command data, controls shown)."""
+    escaped = s.replace("%", "%25").replace("\r", "%0D").replace("\n", "%0A")
+    return escape_controls(escaped)
 
 
 def _escape_property(s: str) -> str:

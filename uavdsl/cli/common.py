@@ -10,21 +10,33 @@ turn it into exit code 2 with :func:`exit_cannot_run`::
     except CannotRun as exc:
         exit_cannot_run(exc)
 
-This module only formats; it computes nothing (the front end checks, the
-plan module parses).
+Every command that writes a file goes through :func:`write_output` (after
+an early :func:`check_output`, so that a bad ``-o`` costs no planning): an
+unknown extension, an output that is one of the command's inputs (the
+mission, any file it includes, a plan or trace it reads) or a directory is
+refused with a located ``E907``; the file is written atomically (a temporary
+file in the same directory, then :func:`os.replace`), so an interrupted run
+never leaves half a file and never truncates an input.
+
+This module only formats and writes; it computes nothing (the front end
+checks, the plan module parses).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+import contextlib
+import os
+import tempfile
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import NoReturn
 
 import typer
 
-from uavdsl.diagnostics import Diagnostic, MissionError
+from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.model import Mission
 from uavdsl.plan import Plan, read_plan
+from uavdsl.render.codes import BAD_OUTPUT
 
 __all__ = [
     "EXIT_CANNOT_RUN",
@@ -33,7 +45,12 @@ __all__ = [
     "load_plan",
     "render_diagnostics",
     "exit_cannot_run",
+    "check_output",
+    "write_output",
+    "OutputClosed",
+    "guarded",
 ]
+
 
 EXIT_CANNOT_RUN = 2
 """Exit code of every command that cannot run (bad mission file, unreadable input or output)."""
@@ -64,15 +81,152 @@ def load_mission(path: Path) -> Mission:
         raise CannotRun(f"{path}: cannot read the mission: {exc}") from None
 
 
-def load_plan(path: Path) -> Plan:
-    """The plan document at ``path``; its located problem becomes a :class:`CannotRun`."""
+def load_plan(path: Path, mission: Mission | None = None) -> Plan:
+    """The plan document at ``path``; its located problem becomes a :class:`CannotRun`.
+
+    With ``mission``, the plan must also be one that can run in it (``E902``:
+    the same structural check as ``uavdsl check``), as ``simulate --plan`` needs.
+    """
     try:
-        return read_plan(path)
+        plan = read_plan(path)
     except MissionError as exc:
         raise CannotRun(render_diagnostics(exc.diagnostics, exc.sources)) from None
+    if mission is not None:
+        from uavdsl.render.inputs import plan_problems
+
+        problems = plan_problems(plan, mission, str(path), structure=True)
+        if problems:
+            raise CannotRun(render_diagnostics(problems))
+    return plan
 
 
 def exit_cannot_run(exc: CannotRun | str) -> NoReturn:
-    """Print the reason on stderr and exit with :data:`EXIT_CANNOT_RUN`."""
-    typer.echo(str(exc), err=True)
+    """Print the reason on stderr (control characters shown escaped) and exit with 2."""
+    from uavdsl.checks.formats import escape_controls
+
+    typer.echo(escape_controls(str(exc)), err=True)
     raise typer.Exit(EXIT_CANNOT_RUN)
+
+
+def _refuse(path: str, message: str) -> CannotRun:
+    return CannotRun(render_diagnostics([Diagnostic(BAD_OUTPUT, message, Span.point(path))]))
+
+
+def _same_file(a: str, b: str) -> bool:
+    """Whether two names reach one file (one real path, or one inode: a hard link)."""
+    if os.path.realpath(a) == os.path.realpath(b):
+        return True
+    try:
+        return os.path.samefile(a, b)
+    except (OSError, ValueError):
+        return False
+
+
+def check_output(
+    path: str | os.PathLike[str],
+    *,
+    inputs: Iterable[str | os.PathLike[str]] = (),
+    extensions: Iterable[str] | None = None,
+) -> None:
+    """Refuse (``E907``) an output with an unknown extension, that is an input, or a directory.
+
+    ``inputs`` are every file the command reads (``Mission.files`` for a
+    mission: the root and its includes); ``extensions`` the suffixes the
+    command can write (``None``: any).
+    """
+    name = os.fspath(path)
+    if extensions is not None:
+        allowed = tuple(extensions)
+        suffix = Path(name).suffix.lower()
+        if suffix not in allowed:
+            raise _refuse(
+                name,
+                f"cannot tell the format from {suffix or 'no extension'!r}: "
+                f"write {', '.join(allowed[:-1])} or {allowed[-1]}"
+                if len(allowed) > 1
+                else f"the output must end in {allowed[0]}",
+            )
+    for source in inputs:
+        if _same_file(name, os.fspath(source)):
+            raise _refuse(
+                name, f"refusing to overwrite {os.fspath(source)}, an input of this command"
+            )
+    if os.path.isdir(name):
+        raise _refuse(name, "is a directory; give a file name")
+
+
+def write_output(
+    path: str | os.PathLike[str],
+    data: str | bytes,
+    *,
+    inputs: Iterable[str | os.PathLike[str]] = (),
+    extensions: Iterable[str] | None = None,
+) -> None:
+    """Write ``data`` to ``path`` atomically after :func:`check_output` (or :class:`CannotRun`)."""
+    name = os.fspath(path)
+    check_output(name, inputs=inputs, extensions=extensions)
+    payload = data.encode("utf-8") if isinstance(data, str) else data
+    directory = os.path.dirname(os.path.abspath(name))
+    try:
+        fd, temporary = tempfile.mkstemp(
+            dir=directory, prefix=f".{os.path.basename(name)}.", suffix=".tmp"
+        )
+    except OSError as exc:
+        raise _refuse(name, f"cannot write: {(exc.strerror or str(exc)).lower()}") from None
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(payload)
+        os.chmod(temporary, _mode_for(name))
+        os.replace(temporary, name)
+    except OSError as exc:
+        with contextlib.suppress(OSError):
+            os.unlink(temporary)
+        raise _refuse(name, f"cannot write: {(exc.strerror or str(exc)).lower()}") from None
+
+
+def _mode_for(name: str) -> int:
+    """The permissions of the file being replaced, else those of a new file (umask applied)."""
+    try:
+        return os.stat(name).st_mode & 0o7777
+    except OSError:
+        umask = os.umask(0)
+        os.umask(umask)
+        return 0o666 & ~umask
+
+
+class OutputClosed(Exception):
+    """Standard output cannot be written (a closed pipe, a full disk): not a bug in uavdsl.
+
+    Deliberately not an ``OSError``, so that neither Click's quiet exit on a
+    broken pipe nor a command's handling of its own file errors takes it for
+    something else; :func:`uavdsl.cli.app.main` turns it into one line and exit 2.
+    """
+
+    def __init__(self, error: OSError) -> None:
+        super().__init__((error.strerror or str(error)).lower())
+
+
+class guarded:  # noqa: N801 - used like a function: sys.stdout = guarded(sys.stdout)
+    """A stream whose write and flush raise :class:`OutputClosed` instead of ``OSError``."""
+
+    def __init__(self, stream: object) -> None:
+        self._stream = stream
+
+    def write(self, data):  # type: ignore[no-untyped-def]
+        try:
+            return self._stream.write(data)  # type: ignore[attr-defined]
+        except OSError as exc:
+            raise OutputClosed(exc) from None
+
+    def flush(self) -> None:
+        try:
+            self._stream.flush()  # type: ignore[attr-defined]
+        except OSError as exc:
+            raise OutputClosed(exc) from None
+
+    @property
+    def buffer(self) -> guarded:
+        return guarded(self._stream.buffer)  # type: ignore[attr-defined]
+
+    def __getattr__(self, name: str):  # type: ignore[no-untyped-def]
+        return getattr(self._stream, name)

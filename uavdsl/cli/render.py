@@ -17,7 +17,9 @@ from typing import Annotated
 
 import typer
 
+from uavdsl.cli import options
 from uavdsl.cli.app import app
+from uavdsl.cli.common import CannotRun, check_output, exit_cannot_run, write_output
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.model import Mission
 from uavdsl.plan import Plan
@@ -124,7 +126,7 @@ def _check_options(
         raise bad("--step needs something that moves: --plan, --strategy, --trace or --simulate")
 
 
-def _write(output: str | None, data: str | bytes) -> None:
+def _write(output: str | None, data: str | bytes, inputs: list[str | Path]) -> None:
     if output in (None, "-"):
         if isinstance(data, bytes):
             sys.stdout.buffer.write(data)
@@ -132,13 +134,7 @@ def _write(output: str | None, data: str | bytes) -> None:
         else:
             typer.echo(data, nl=False)
         return
-    try:
-        if isinstance(data, bytes):
-            Path(output).write_bytes(data)
-        else:
-            Path(output).write_text(data, encoding="utf-8")
-    except OSError as exc:
-        raise _stop(codes.BAD_OUTPUT, f"cannot write: {exc.strerror or exc}", output) from None
+    write_output(output, data, inputs=inputs, extensions=KINDS)
 
 
 def _echo_stop(stop: _Stop) -> None:
@@ -174,7 +170,12 @@ def render_command(
     ] = None,
     step: Annotated[
         int | None,
-        typer.Option("--step", metavar="N", help="A snapshot of step N (needs a plan or a trace)."),
+        typer.Option(
+            "--step",
+            metavar="N",
+            callback=options.step,
+            help="A snapshot of step N (needs a plan or a trace).",
+        ),
     ] = None,
     trace_file: Annotated[
         Path | None,
@@ -186,10 +187,17 @@ def render_command(
             "--simulate", help="Simulate the plan (--plan, or planned with --strategy) and draw it."
         ),
     ] = False,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the simulation.")] = 0,
+    seed: Annotated[
+        int, typer.Option("--seed", callback=options.seed, help="Seed of the simulation.")
+    ] = 0,
     time_limit: Annotated[
         float | None,
-        typer.Option("--time-limit", metavar="S", help="Seconds for the planner and each agent."),
+        typer.Option(
+            "--time-limit",
+            metavar="S",
+            callback=options.time_limit,
+            help="Seconds for the planner and each agent.",
+        ),
     ] = None,
     png_backend: Annotated[
         PngBackend, typer.Option("--png-backend", help="How to rasterize a .png.")
@@ -212,6 +220,9 @@ def render_command(
             step=step is not None,
         )
         mission = _load_mission(mission_file)
+        inputs = [*mission.files, *(f for f in (plan_file, trace_file) if f is not None)]
+        if output not in (None, "-"):
+            check_output(output, inputs=inputs, extensions=KINDS)
         data = _picture(
             mission,
             kind,
@@ -225,7 +236,9 @@ def render_command(
             time_limit=time_limit,
             png_backend=png_backend.value,
         )
-        _write(output, data)
+        _write(output, data, inputs)
+    except CannotRun as exc:
+        exit_cannot_run(exc)
     except MissionError as exc:
         _echo_stop(_Stop(list(exc.diagnostics), exc.sources))
         raise typer.Exit(EXIT_CANNOT_RUN) from None
@@ -254,7 +267,7 @@ def _picture(
     plan: Plan | None = None
     if plan_file is not None:
         plan = read_plan(plan_file)
-        problems = plan_problems(plan, mission, str(plan_file))
+        problems = plan_problems(plan, mission, str(plan_file), structure=True)
         if problems:
             raise _Stop(problems)
     elif strategy is not None or simulate:

@@ -15,13 +15,16 @@ from typing import Annotated
 import typer
 import yaml
 
+from uavdsl.cli import options
 from uavdsl.cli.app import app
 from uavdsl.cli.common import (
     CannotRun,
+    check_output,
     exit_cannot_run,
     load_mission,
     load_plan,
     render_diagnostics,
+    write_output,
 )
 from uavdsl.cli.network_text import network_step_lines, network_summary_lines
 from uavdsl.diagnostics import MissionError
@@ -31,6 +34,10 @@ from uavdsl.runtime.simulation import DEFAULT_TIME_LIMIT, PlanMismatch, simulate
 from uavdsl.runtime.story import calls_text, report_story
 
 __all__ = ["simulate_command", "format_report_text"]
+
+
+TRACE_EXTENSIONS = (".jsonl", ".ndjson")
+"""What ``--trace`` writes: JSON Lines (docs/trace-format.md)."""
 
 
 class OutputFormat(enum.StrEnum):
@@ -201,12 +208,17 @@ def simulate_command(
         typer.Option("--plan", metavar="PLAN", help="A plan document (JSON or YAML) to run."),
     ] = None,
     strategy: Annotated[
-        Strategy, typer.Option("--strategy", help="Plan first with this strategy (no --plan).")
-    ] = Strategy.AWARE,
+        Strategy | None,
+        typer.Option(
+            "--strategy", help="Plan first with this strategy (default aware; not with --plan)."
+        ),
+    ] = None,
     no_replan: Annotated[
         bool, typer.Option("--no-replan", help="Execute the plan blindly: agents never reason.")
     ] = False,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the network and solver.")] = 0,
+    seed: Annotated[
+        int, typer.Option("--seed", callback=options.seed, help="Seed of the network and solver.")
+    ] = 0,
     output: Annotated[
         OutputFormat, typer.Option("--format", help="Report format.")
     ] = OutputFormat.TEXT,
@@ -218,7 +230,11 @@ def simulate_command(
     ] = None,
     time_limit: Annotated[
         float,
-        typer.Option("--time-limit", min=0.01, help="Seconds allowed to each reasoning call."),
+        typer.Option(
+            "--time-limit",
+            callback=options.time_limit,
+            help="Seconds allowed to each reasoning call.",
+        ),
     ] = DEFAULT_TIME_LIMIT,
     verbose: Annotated[
         bool,
@@ -242,14 +258,19 @@ def simulate_command(
 ) -> None:
     """Simulate a mission: agents observe, explain surprises and replan (docs/agents.md)."""
     try:
+        if plan_file is not None and strategy is not None:
+            raise CannotRun("uavdsl simulate: give either --plan or --strategy, not both")
         mission = load_mission(mission_file)
+        inputs = [*mission.files, *([plan_file] if plan_file is not None else [])]
+        if trace is not None:
+            check_output(trace, inputs=inputs, extensions=TRACE_EXTENSIONS)
         if plan_file is not None:
-            plan = load_plan(plan_file)
+            plan = load_plan(plan_file, mission)
         else:
             from uavdsl.solve.planner import NoPlan, plan_mission
 
             try:
-                plan = plan_mission(mission, strategy.value).plan
+                plan = plan_mission(mission, (strategy or Strategy.AWARE).value).plan
             except NoPlan as exc:
                 raise CannotRun(f"{mission_file}: no initial plan: {exc.message}") from None
         from uavdsl.runtime.network import network_for
@@ -265,10 +286,11 @@ def simulate_command(
     except MissionError as exc:  # the agents' size check (SimulationTooLarge, E601)
         exit_cannot_run(render_diagnostics(exc.diagnostics, exc.sources))
     if trace is not None:
+        text = "".join(line + "\n" for line in trace_lines(report))
         try:
-            trace.write_text("".join(line + "\n" for line in trace_lines(report)), encoding="utf-8")
-        except OSError as exc:
-            exit_cannot_run(f"{trace}: cannot write the trace: {exc}")
+            write_output(trace, text, inputs=inputs, extensions=TRACE_EXTENSIONS)
+        except CannotRun as exc:
+            exit_cannot_run(exc)
     if output is OutputFormat.TEXT:
         typer.echo(format_report_text(report, verbose=verbose, quiet=quiet))
     elif output is OutputFormat.JSON:

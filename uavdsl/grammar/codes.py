@@ -1,6 +1,6 @@
 """The diagnostic codes of stage 1 (reading, parsing, including): E0xx.
 
-E001-E006 are about the bytes and tokens of a file, E010-E019 about syntax,
+E001-E007 are about the bytes and tokens of a file, E010-E019 about syntax,
 E020-E025 about includes. The catalogue (:mod:`uavdsl.checks.catalogue`)
 collects :data:`RULES` with the other stages' rules; ``docs/diagnostics.md``
 and the SARIF rules are generated from it.
@@ -64,7 +64,8 @@ RULES: tuple[Rule, ...] = (
         bad="(a mission file of more than 8 MiB)",
         good=VALID_MISSION,
         explanation="Files larger than `MAX_FILE_BYTES` are refused from their size, "
-        "before any of them is read.",
+        "before any of them is read; so is an include that would bring the mission's "
+        "files together beyond `MAX_TOTAL_BYTES`.",
     ),
     Rule(
         "E005",
@@ -82,6 +83,19 @@ RULES: tuple[Rule, ...] = (
         bad=_with("relay " + "r" * 70 + " at (0, 6)"),
         good=_with("relay r1 at (0, 6)"),
         explanation="Names are limited to `MAX_NAME_LENGTH` characters.",
+    ),
+    Rule(
+        "E007",
+        "control-character",
+        "The file contains a control character that mission text may not contain.",
+        bad=VALID_MISSION.replace("mission m", 'mission m "the \x1b[31mred\x1b[0m team"'),
+        good=VALID_MISSION.replace("mission m", 'mission m "the red team"'),
+        explanation="Mission text may contain tabs, newlines and carriage returns, and form "
+        "feeds between tokens; no other C0 control character, no DEL, no C1 control, "
+        "neither U+FFFE nor U+FFFF, and no bidirectional override or isolate "
+        "(U+202A-U+202E, U+2066-U+2069). They would reach terminal output as escape "
+        "sequences, make SVG ill-formed, or make a line read differently from how it "
+        "parses. The diagnostic points at the first one.",
     ),
     Rule(
         "E010",
@@ -204,7 +218,8 @@ RULES: tuple[Rule, ...] = (
         bad="(a chain of more than 16 nested includes)",
         good="(a flatter include structure)",
         explanation="Limits: `MAX_INCLUDE_DEPTH` nested includes and `MAX_INCLUDED_FILES` "
-        "included files per mission.",
+        "included files per mission; once the files read hold more than "
+        "`MAX_STATEMENTS` statements, no further include is read.",
     ),
     Rule(
         "E024",

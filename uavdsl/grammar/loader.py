@@ -6,7 +6,16 @@ returns a :class:`LoadedMission` whose ``diagnostics`` say what went wrong.
 
 Reading rules (see ``docs/language.md``): a file larger than
 ``MAX_FILE_BYTES`` is refused before it is read; a NUL byte or many control
-characters mean a binary file; the text must be UTF-8 (a BOM is accepted).
+characters mean a binary file; the text must be UTF-8 (a BOM is accepted);
+any other control character (a form feed outside white space, ESC, DEL, C1,
+U+FFFE/U+FFFF, bidirectional overrides) is refused at its position (E007),
+so nothing a mission says can reach a terminal, an SVG or a replay as a
+control sequence.
+
+Limits across files are cumulative and checked while loading: the files of
+one mission total at most ``MAX_TOTAL_BYTES`` (E004, before the file that
+would pass it is read), and once the files read so far hold more than
+``MAX_STATEMENTS`` statements no further include is read (E023).
 
 Include rules: ``include "PATH"`` is resolved relative to the directory of the
 including file as it was named (like C's ``#include``); the path must be
@@ -22,13 +31,14 @@ from __future__ import annotations
 
 import errno
 import os
+import re
 import stat
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
 
-from uavdsl import limits
+from uavdsl import documents, limits
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.grammar import ast
 from uavdsl.grammar.parser import parse
@@ -39,6 +49,7 @@ __all__ = [
     "load_text",
     "load_buffer",
     "decode_source",
+    "control_character_problem",
     "display_path",
 ]
 
@@ -85,6 +96,10 @@ def load_text(text: str, path: str = "<text>") -> LoadedMission:
     """
     loader = _Loader(path)
     loader.sources[path] = text
+    problem = control_character_problem(text, path)
+    if problem is not None:
+        loader.diagnostics.append(problem)
+        return loader.result([])
     statements = loader.parse_text(text, path, is_root=True)
     for statement in statements:
         if isinstance(statement, ast.IncludeDecl):
@@ -130,7 +145,66 @@ def decode_source(data: bytes, path: str) -> tuple[str | None, Diagnostic | None
             Span(path, line, column, line, column + 1),
             help="save the file as UTF-8",
         )
-    return text.removeprefix(_BOM), None
+    text = text.removeprefix(_BOM)
+    return text, control_character_problem(text, path)
+
+
+_FORBIDDEN = re.compile(
+    "[\x00-\x08\x0b\x0e-\x1f\x7f-\x9f\ufffe\uffff\u202a-\u202e\u2066-\u2069\x0c]"
+)
+"""Characters a mission may not contain: C0 controls other than tab, newline and CR,
+DEL, C1 controls, the noncharacters U+FFFE and U+FFFF, and the bidirectional
+overrides and isolates (which can make a line read differently from how it
+parses). A form feed is allowed between tokens only (the grammar's white space),
+not inside a string, where it would reach SVG and terminal output."""
+
+_NAMES = {
+    0x1B: "ESC",
+    0x7F: "DEL",
+    0x0C: "form feed",
+    0xFFFE: "a noncharacter",
+    0xFFFF: "a noncharacter",
+}
+
+
+def control_character_problem(text: str, path: str) -> Diagnostic | None:
+    """``E007`` at the first character :data:`_FORBIDDEN` allows nowhere (linear, C speed)."""
+    for found in _FORBIDDEN.finditer(text):
+        pos = found.start()
+        line_start = text.rfind("\n", 0, pos) + 1
+        if text[pos] == "\f" and not _inside_string(text[line_start:pos]):
+            continue  # white space between tokens
+        code = ord(text[pos])
+        what = _NAMES.get(code) or (
+            "a bidirectional control" if code >= 0x202A else "a control character"
+        )
+        line = text.count("\n", 0, pos) + 1
+        column = pos - line_start + 1
+        return Diagnostic(
+            "E007",
+            f"{what} (U+{code:04X}) is not allowed in mission text",
+            Span(path, line, column, line, column + 1),
+            help="delete it; a description or include path is plain text on one line",
+        )
+    return None
+
+
+def _inside_string(prefix: str) -> bool:
+    """Whether the end of ``prefix`` (the start of a line) is inside a string literal."""
+    inside = escaped = False
+    for ch in prefix:
+        if inside:
+            if escaped:
+                escaped = False
+            elif ch == "\\":
+                escaped = True
+            elif ch == '"':
+                inside = False
+        elif ch == '"':
+            inside = True
+        elif ch == "#":
+            return False  # a comment: nothing after it is a string
+    return inside
 
 
 def _byte_position(data: bytes, offset: int) -> tuple[int, int]:
@@ -163,6 +237,9 @@ class _Loader:
         self.names: dict[str, str] = {}  # real path -> the name used in spans
         self.tree = ""  # the real directory that included files must stay inside
         self.file_count = 0
+        self.total_bytes = 0  # of every file read so far: MAX_TOTAL_BYTES
+        self.statement_count = 0  # parsed so far, across files: MAX_STATEMENTS
+        self.statements_reported = False
         self.unreadable_root: Diagnostic | None = None
 
     def report(
@@ -231,15 +308,27 @@ class _Loader:
                 where,
             )
             return None
+        if self.total_bytes + info.st_size > limits.MAX_TOTAL_BYTES:
+            self.report(
+                "E004",
+                f"`{shown}` would bring the mission's files to "
+                f"{self.total_bytes + info.st_size} bytes; the limit is {limits.MAX_TOTAL_BYTES} "
+                "(MAX_TOTAL_BYTES)",
+                where,
+            )
+            return None
         try:
-            with open(path, "rb") as handle:
-                data = handle.read(limits.MAX_FILE_BYTES + 1)
+            data = documents.read_bytes(path, limits.MAX_FILE_BYTES)
+        except documents.DocumentError:  # replaced by a FIFO or a device since the stat
+            unreadable("E024", f"`{shown}` is not a regular file")
+            return None
         except OSError as error:
             unreadable("E024", f"cannot read `{shown}`: {_reason(error)}")
             return None
         if len(data) > limits.MAX_FILE_BYTES:  # the file grew after stat
             self.report("E004", f"`{shown}` is larger than {limits.MAX_FILE_BYTES} bytes", where)
             return None
+        self.total_bytes += len(data)
         text, problem = decode_source(data, shown)
         if text is not None:
             self.sources[shown] = text
@@ -254,6 +343,7 @@ class _Loader:
         except MissionError as error:
             self.diagnostics.extend(error.diagnostics)
             return []
+        self.statement_count += len(statements)
         if is_root and not statements:
             self.report(
                 "E003",
@@ -340,6 +430,16 @@ class _Loader:
                 where,
                 help="flatten the include chain",
             )
+            return []
+        if self.statement_count > limits.MAX_STATEMENTS:
+            if not self.statements_reported:  # once: every later include is skipped alike
+                self.statements_reported = True
+                self.report(
+                    "E023",
+                    f"the mission already has more than {limits.MAX_STATEMENTS} statements "
+                    f"(MAX_STATEMENTS); `{target}` and later includes are not read",
+                    where,
+                )
             return []
         if self.file_count >= limits.MAX_INCLUDED_FILES:
             self.report(
