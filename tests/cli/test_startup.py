@@ -1,0 +1,63 @@
+"""Start-up: a command imports only its own module, and never Typer's pydantic adapters."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+from typer.testing import CliRunner
+
+from uavdsl.cli.app import COMMAND_MODULES, _entry, app
+
+ROOT = Path(__file__).resolve().parents[2]
+MISSION = ROOT / "missions" / "relay_failure.mission"
+
+PROBE = """
+import sys
+sys.argv = ["uavdsl", *sys.argv[1:]]
+from uavdsl.cli import main
+try:
+    main()
+except SystemExit as exc:
+    code = exc.code
+heavy = sorted(m for m in ("uavdsl.cli.plan", "uavdsl.cli.render", "uavdsl.cli.simulate",
+               "uavdsl.cli.check", "uavdsl.cli.lint", "clingo", "pydantic", "yaml",
+               "uavdsl.render", "lark") if m in sys.modules)
+print("LOADED", ",".join(heavy))
+"""
+
+
+def _loaded(*args: str) -> set[str]:
+    out = subprocess.run(
+        [sys.executable, "-c", PROBE, *args], capture_output=True, text=True, cwd=ROOT, check=False
+    ).stdout
+    line = next(x for x in out.splitlines() if x.startswith("LOADED"))
+    return set(filter(None, line.removeprefix("LOADED ").split(",")))
+
+
+def test_version_imports_no_command_and_no_front_end() -> None:
+    assert _loaded("--version") == set()
+
+
+def test_validate_imports_its_own_module_only() -> None:
+    assert _loaded("validate", str(MISSION)) == {"uavdsl.cli.lint", "lark"}
+
+
+def test_help_lists_every_command_in_registration_order() -> None:
+    result = CliRunner().invoke(app, ["--help"])
+    assert result.exit_code == 0, result.output
+    names = [n for line in COMMAND_MODULES for n in _entry(line)[1]]
+    listed = [w[0] for line in result.output.splitlines() if (w := line.strip("│ ").split())]
+    assert [w for w in listed if w in names] == names, result.output
+
+
+def test_a_registration_line_may_name_its_commands_or_not() -> None:
+    assert _entry("uavdsl.cli.lint:validate,lint") == ("uavdsl.cli.lint", ("validate", "lint"))
+    assert _entry("uavdsl.cli.export") == ("uavdsl.cli.export", ())
+
+
+def test_a_bad_choice_is_still_refused_without_pydantic(tmp_path: Path) -> None:
+    result = CliRunner().invoke(app, ["validate", "--format", "xml", str(MISSION)])
+    assert result.exit_code == 2
+    assert "xml" in result.output
