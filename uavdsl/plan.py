@@ -145,6 +145,10 @@ class Plan:
     metrics: Metrics
     objectives: tuple[str, ...] = ("length", "staleness")
     extra: Mapping[str, Any] = field(default_factory=dict, compare=False)
+    proven: tuple[str, ...] | None = None
+    """The objectives proven optimal (a prefix of ``objectives``; ``None``: not said)."""
+    reproducible: bool = True
+    """False when a wall-clock limit stopped the planner (spec section 11)."""
     """Free-form information (solver statistics, time spent) carried into the document."""
 
     @property
@@ -172,6 +176,8 @@ class Plan:
             "strategy": self.strategy,
             "optimal": self.optimal,
             "objectives": list(self.objectives),
+            **({} if self.proven is None else {"proven": list(self.proven)}),
+            **({} if self.reproducible else {"reproducible": False}),
             "steps": self.steps,
             "metrics": self.metrics.to_dict(),
             "uavs": uavs,
@@ -209,6 +215,10 @@ class Plan:
                 metrics=Metrics.from_dict(data.get("metrics") or {}),
                 objectives=tuple(str(o) for o in data.get("objectives") or ("length", "staleness")),
                 extra=dict(data.get("extra") or {}),
+                proven=None
+                if data.get("proven") is None
+                else tuple(str(o) for o in data["proven"]),
+                reproducible=data.get("reproducible", True) is not False,
             )
         except PlanFormatError:
             raise

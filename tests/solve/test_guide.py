@@ -53,17 +53,17 @@ def test_greedy_plan_without_targets_is_none() -> None:
 
 @pytest.fixture
 def forced_probe(monkeypatch: pytest.MonkeyPatch) -> list[int]:
-    """Every probe gives up at once; records the horizons the guided solve searched."""
+    """Every probe gives up at once; records the lengths of the greedy plans seeded."""
     calls: list[int] = []
-    guided = planner._guided_solve
+    seed = planner._seed
 
     def spy(*args, **kwargs):  # type: ignore[no-untyped-def]
-        found = guided(*args, **kwargs)
+        found = seed(*args, **kwargs)
         calls.append(args[2])
         return found
 
     monkeypatch.setattr(planner, "PROBE_CONFLICTS", 0)
-    monkeypatch.setattr(planner, "_guided_solve", spy)
+    monkeypatch.setattr(planner, "_seed", spy)
     return calls
 
 

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import json
-import time
 
 import pytest
 
 from tests.support.missions import line_mission, tiny_mission
-from uavdsl.solve import NoPlan, Progress, plan_mission
+from uavdsl.solve import NoPlan, Progress, plan_mission, planner
+from uavdsl.solve.budget import Deadline
 from uavdsl.world import check_plan
 
 
@@ -46,9 +46,12 @@ def test_paper_mission_plan_is_optimal_and_checks() -> None:
     # Two UAVs, three targets out of the relays' reach: the aware plan needs both.
     assert result.stats.horizon == result.plan.metrics.length
     assert result.stats.atoms > 0 and result.stats.rules > 0
-    # Horizons below the compiler's length bound are refuted without a solve call.
+    # Horizons below the compiler's length bound are refuted without a solve call;
+    # one call per horizon from the bound, then one for the tie-break.
     assert result.program.length_bound is not None
-    assert result.stats.solve_calls == result.stats.horizon + 1 - result.program.length_bound
+    assert result.stats.solve_calls == result.stats.horizon + 2 - result.program.length_bound
+    assert result.stats.proven == ("length", "staleness")
+    assert result.plan.to_dict()["proven"] == ["length", "staleness"]
 
 
 def test_progress_reports_every_horizon_in_order() -> None:
@@ -66,26 +69,30 @@ def test_zero_time_limit_reports_that_no_plan_was_found_in_time() -> None:
     assert info.value.suggestion == "raise --time-limit"
 
 
-def test_time_limit_after_a_plan_returns_it_as_not_optimal() -> None:
-    # Staleness first searches every horizon unless staleness 0 is reached; the
-    # time runs out (the progress hook waits past it) after the first plan.
+def test_time_limit_after_a_plan_returns_it_as_not_optimal(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # The proof search gives up at once (no conflicts), the greedy plan is the
+    # first plan; the clock then jumps past the deadline (no real waiting).
+    monkeypatch.setattr(planner, "PROBE_CONFLICTS", 0)
     mission = line_mission(4, targets={"t1": 4}, horizon=12, objectives=("staleness", "length"))
-    limit = 1.0
-    deadline = time.perf_counter() + limit
+    now = [0.0]
 
-    def wait_past_deadline(report: Progress) -> None:
-        if report.status != "unsat":
-            time.sleep(max(deadline - time.perf_counter(), 0.0) + 0.05)
+    def jump_past_deadline(report: Progress) -> None:
+        if report.cost:
+            now[0] = 100.0
 
-    result = plan_mission(mission, "aware", time_limit=limit, progress=wait_past_deadline)
+    deadline = Deadline(1.0, clock=lambda: now[0])
+    result = plan_mission(mission, "aware", deadline=deadline, progress=jump_past_deadline)
     assert not result.plan.optimal
-    assert result.stats.timed_out
+    assert result.stats.timed_out and not result.plan.reproducible
+    assert result.plan.to_dict()["reproducible"] is False
     assert check_plan(mission, result.plan).valid
 
 
 def test_time_limit_during_a_long_solve_is_not_optimal() -> None:
-    # Staleness first on the paper mission runs every horizon to 40: far more
-    # than 0.3 s. Whatever is found by then is not proven optimal.
+    # Staleness first on the paper mission (unaware) takes far more than 0.3 s.
+    # Whatever is found by then is not proven optimal.
     mission = _paper(objectives=("staleness", "length"))
     try:
         result = plan_mission(mission, "unaware", time_limit=0.3)

@@ -1,43 +1,47 @@
-"""The centralized mission planner: multi-shot clingo over a growing horizon.
+"""The centralized mission planner: multi-shot clingo, one control, anytime.
 
-:func:`plan_mission` compiles the mission (:mod:`uavdsl.compile`), grounds
-``base`` and ``check(0)``, then for ``t = 1, 2, ...`` grounds ``step(t)`` and
-``check(t)``, switches the goal ``query(t)`` on (the previous one is
-released) and solves. Nothing already ground is ground again. Horizons below
-the compiler's proven length bound are ground in one call and reported
-refuted without a solve (no plan can exist there).
+:func:`plan_mission` compiles the mission (:mod:`uavdsl.compile`), builds a
+greedy plan in plain Python (:mod:`uavdsl.solve.greedy`) and searches with one
+clingo control. Every solve call is bounded by a deterministic
+:class:`~uavdsl.solve.budget.Budget` of conflicts; a wall-clock
+:class:`~uavdsl.solve.budget.Deadline` (``--time-limit``, from the command's
+start) is only a safety net, and a plan it stopped is marked not reproducible.
 
-Objective orders (spec section 3, Goal and optimality):
+"Optimal" refers to the mission's objectives (length, staleness, in the
+file's order). The contact tie-break of ``planning.lp`` is switched off while
+they are proven (external ``tie_break_on``) and improved afterwards for at
+most :data:`TIE_BREAK_CONFLICTS` conflicts: it can only choose among plans
+already proven optimal, so it never turns a proven plan into an unproven one.
+:attr:`SolveStats.proven` names the levels that are proven.
 
-* ``length, staleness`` (default): the first satisfiable horizon ``t`` is the
-  minimal mission length (a plan reaching the goal earlier would satisfy an
-  earlier horizon, since the base never loses a picture); staleness is then
-  minimized at ``t`` and the optimum found there is the lexicographic optimum.
-* ``staleness, length``: the solve at horizon ``t`` returns the lexicographic
-  optimum over all plans of length ``<= t`` (both objectives are sums over the
-  steps, so a plan that finished earlier keeps its costs). That optimum can
-  only improve as ``t`` grows, so the search stops at the mission horizon, or
-  earlier as soon as a plan with staleness 0 is found (no plan can beat 0, and
-  every plan of length ``<= t`` was already compared on length).
+Length first (default): horizons below the compiler's proven length bound are
+ground without a solve (no plan can exist there). Then for ``t = bound, ...``
+the search at ``query(t)`` either refutes ``t`` (the lower bound rises), or
+finds a plan of length ``t`` (the minimal length) and optimizes the next
+objective there to a proof. When that search meets neither a plan nor a
+refutation within :data:`PROBE_CONFLICTS` conflicts, the anytime path starts:
+the greedy plan becomes the first plan (assumed into the same control at once,
+no second control), and large-neighbourhood search improves it
+(:func:`_improve`: all but a window of the plan is fixed by assumptions, the
+window -- one UAV, a time slice, a UAV in a time slice -- is re-optimized at
+``within(L)``, plans of length at most ``L``), taking turns with the proof
+search at ``t``, whose conflict allowance doubles each turn. Only the proof
+search raises the lower bound or proves an optimum; the neighbourhood search
+only finds better plans.
 
-First plan on hard missions (length first): :func:`plan_mission` builds a
-greedy plan in plain Python (:mod:`uavdsl.solve.greedy`, length ``L``). When
-the search at a horizon up to ``L`` finds neither a plan nor a refutation
-within :data:`PROBE_CONFLICTS` conflicts, a second control searches horizon
-``L`` with a ``#heuristic`` that makes its first descent follow the greedy
-plan (:func:`_guided_solve`); its best model is the anytime answer, then the
-main search goes on where it stopped. Only the main search ever proves
-optimality, so the optimum is the same as without the guide (docs/asp.md).
+Staleness first: the program is ground to the mission horizon once and solved
+once at ``within(H)`` (the lexicographic optimum over all plans of length at
+most ``H``; measured 1.8x faster on the paper mission than solving every
+horizon in turn, docs/performance.md), with the same anytime turns.
 
-Deterministic: one solver thread, a fixed configuration, outputs sorted; the
-same mission gives the same plan (the probe is a conflict count, not a time).
-With a time limit the best plan found so far is returned with ``optimal=False``.
+Deterministic: one solver thread, a fixed configuration, conflict counts
+instead of times, outputs sorted; the same mission gives the same plan.
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -47,11 +51,14 @@ from uavdsl.compile import Program, ProgramTooLarge, compile_mission
 from uavdsl.compile.terms import name_term, point_term, symbol_int, symbol_name, symbol_point
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Metrics, Plan, TargetMetrics
+from uavdsl.solve.budget import DEFAULT_BUDGET, Budget, Deadline
 from uavdsl.solve.greedy import greedy_plan
 
 __all__ = [
     "SOLVER_OPTIONS",
     "PROBE_CONFLICTS",
+    "TIE_BREAK_CONFLICTS",
+    "WINDOW_CONFLICTS",
     "Progress",
     "SolveStats",
     "PlanResult",
@@ -61,36 +68,39 @@ __all__ = [
     "decode_plan",
 ]
 
-_GROUND_CHUNK = 8
-"""Horizons below the length bound ground per call (the deadline is checked between calls)."""
+_GROUND_CHUNK = 4
+"""Horizons ground per call when several are (the deadline is checked in between)."""
 
 SOLVER_OPTIONS = ("--opt-mode=opt", "--parallel-mode=1", "--seed=1", "--warn=none")
 """The fixed clingo configuration: same input, same plan."""
 
 PROBE_CONFLICTS = 5000
-"""Conflicts a horizon's search may spend, before any plan exists, until the guide is used.
+"""Conflicts a horizon's proof search may spend, before any plan exists, until the anytime path.
 
 A conflict count, not a time, so that the search path (and the plan) does not
-depend on the machine's speed.
+depend on the machine's speed. Each later turn of the proof search gets twice
+the previous allowance.
 """
 
-GUIDE_OPTIONS = ("--heuristic=Domain",)
-"""Extra options of the guided solve: ``#heuristic`` statements only act under Domain."""
+WINDOW_CONFLICTS = 2000
+"""Conflicts one neighbourhood (window) of the large-neighbourhood search may spend."""
 
-GUIDE_SHARE = 0.25
-"""The guided solve may use this share of the time left once it has a plan."""
+TIE_BREAK_CONFLICTS = 20000
+"""Conflicts the tie-break may spend once the objectives are proven (best effort)."""
 
-ProgressStatus = Literal["unsat", "model", "optimum", "timeout", "probed"]
+ProgressStatus = Literal["unsat", "model", "optimum", "timeout", "probed", "improved", "budget"]
 
 
 @dataclass(frozen=True)
 class Progress:
-    """One progress report: a horizon was decided, or a better model was found."""
+    """One progress report: a horizon was decided, or a better plan was found."""
 
     horizon: int
     status: ProgressStatus
     elapsed: float
     cost: tuple[int, ...] = ()
+    lower_bound: int | None = None
+    """The proven lower bound on the length at that moment (``None``: none known)."""
 
 
 @dataclass(frozen=True)
@@ -109,8 +119,24 @@ class SolveStats:
     solve_calls: int
     optimal: bool
     timed_out: bool
+    """The wall-clock deadline stopped the search: the plan is not reproducible."""
     cost: tuple[int, ...] = ()
     """The best plan's optimization vector, highest priority first (as clingo prints it)."""
+    proven: tuple[str, ...] = ()
+    """The objectives proven optimal, in priority order (a prefix of the mission's)."""
+    tie_break_proven: bool = False
+    budget_exhausted: bool = False
+    """The deterministic conflict budget stopped the search (reproducible)."""
+    conflicts: int = 0
+    """Conflicts spent by all solve calls."""
+    length_lower_bound: int | None = None
+    """The proven lower bound on the mission length when the search ended."""
+    improvements: int = 0
+    """Better plans found by the neighbourhood search."""
+
+    @property
+    def reproducible(self) -> bool:
+        return not self.timed_out
 
     def to_dict(self) -> dict[str, object]:
         return {
@@ -128,6 +154,12 @@ class SolveStats:
             "optimal": self.optimal,
             "timed_out": self.timed_out,
             "cost": list(self.cost),
+            "proven": list(self.proven),
+            "tie_break_proven": self.tie_break_proven,
+            "budget_exhausted": self.budget_exhausted,
+            "conflicts": self.conflicts,
+            "length_lower_bound": self.length_lower_bound,
+            "improvements": self.improvements,
         }
 
 
@@ -145,7 +177,7 @@ class PlanResult:
 
 
 class NoPlan(Exception):
-    """No plan was found: none exists within the horizon, or the time limit ran out first.
+    """No plan was found: none exists within the horizon, or the budget or time ran out first.
 
     ``causes`` are what the planner could tell about why (unreachable target,
     picture that cannot get back in time); ``suggestion`` is what to change.
@@ -172,16 +204,18 @@ class NoPlan(Exception):
 
 @dataclass
 class _Best:
-    """The best model seen so far (written from clingo's on_model callback)."""
+    """The best plan seen so far (written from clingo's on_model callback)."""
 
     symbols: tuple[clingo.Symbol, ...] = ()
     cost: tuple[int, ...] = ()
+    """The objectives' levels of the best plan (without the tie-break)."""
+    tie: int | None = None
+    """Its tie-break value, when the tie-break was on for the model."""
     horizon: int = -1
-    proven: bool = False
     models: int = 0
     first_at: float | None = None
-    guided: bool = False
-    """The best model came from the guided solve (never a proven optimum)."""
+    paths: dict[str, tuple[Point, ...]] = field(default_factory=dict)
+    """The best plan's paths (steps ``0..length``), for the neighbourhood search."""
 
 
 _NOTHING_SOLVED = SolveStats(
@@ -204,147 +238,522 @@ def plan_mission(
     strategy: str = "aware",
     *,
     time_limit: float | None = None,
+    deadline: Deadline | None = None,
+    budget: int | None = DEFAULT_BUDGET,
     progress: Callable[[Progress], None] | None = None,
 ) -> PlanResult:
     """Plan ``mission`` under ``strategy``; raises :class:`NoPlan` when no plan is found.
 
-    ``time_limit`` (seconds, wall clock) bounds the whole call; when it runs out
-    the best plan so far is returned with ``optimal=False``.
+    ``budget`` (conflicts, ``None`` for none) bounds the search
+    deterministically; ``deadline`` (or ``time_limit`` seconds from now) is the
+    wall-clock safety net, shared by compiling, the greedy plan, grounding and
+    solving. Either way the best plan so far is returned; ``plan.optimal`` and
+    ``stats.proven`` say what is proven.
     """
+    if deadline is None:
+        deadline = Deadline(time_limit)
+    clock = Budget(budget)
     try:
         program = compile_mission(mission, strategy)
     except ProgramTooLarge as exc:
         raise NoPlan(exc.message, stats=_NOTHING_SOLVED, suggestion=exc.suggestion) from None
-    first = greedy_plan(mission, strategy)
+    first = None if deadline.check("compile") else greedy_plan(mission, strategy)
+    deadline.check("greedy")
     guide = None if first is None else first.paths
-    best, stats = solve_program(program, time_limit=time_limit, progress=progress, guide=guide)
-    if not best.symbols:
-        raise _no_plan(mission, program, stats, time_limit)
-    plan = decode_plan(mission, program, best.symbols, optimal=stats.optimal)
+    best, stats = solve_program(
+        program, deadline=deadline, budget=clock, progress=progress, guide=guide
+    )
+    if best.symbols:
+        plan = decode_plan(
+            mission, program, best.symbols, optimal=stats.optimal, proven=stats.proven
+        )
+    elif first is not None and first.length <= mission.horizon:
+        # Not even the greedy plan made it into the solver (the deadline came
+        # first): it is still a plan, measured exactly by the world model.
+        plan = _greedy_as_plan(mission, program, first.paths)
+    else:
+        raise _no_plan(mission, program, stats, deadline, clock)
+    if not stats.reproducible:
+        plan = _replace_plan(plan, reproducible=False)
     return PlanResult(plan=plan, stats=stats, program=program)
+
+
+def _greedy_as_plan(
+    mission: Mission, program: Program, paths: Mapping[str, Sequence[Point]]
+) -> Plan:
+    from uavdsl.world import evaluate
+
+    metrics = evaluate(mission, paths, program.strategy).metrics
+    return Plan(
+        mission=mission.name,
+        strategy=program.strategy,
+        optimal=False,
+        paths={u: tuple(paths[u]) for u in mission.uavs},
+        metrics=metrics,
+        objectives=tuple(program.objectives),
+    )
+
+
+def _replace_plan(plan: Plan, **changes: object) -> Plan:
+    from dataclasses import replace
+
+    return replace(plan, **changes)  # type: ignore[arg-type]
+
+
+class _Search:
+    """One planning run on one control: the state every phase shares."""
+
+    def __init__(
+        self,
+        program: Program,
+        deadline: Deadline,
+        budget: Budget,
+        progress: Callable[[Progress], None] | None,
+        options: Sequence[str],
+    ) -> None:
+        self.program = program
+        self.deadline = deadline
+        self.budget = budget
+        self.progress = progress
+        self.ctl = clingo.Control([*SOLVER_OPTIONS, *options])
+        self.ctl.add("base", [], program.facts)
+        for module in program.modules:
+            self.ctl.load(str(module))
+        self.best = _Best()
+        self.k = len(program.objectives)
+        self.tie_break = "tie_break(contact)." in program.facts
+        self.ground_time = self.solve_time = 0.0
+        self.calls = 0
+        self.ground_to = -1
+        self.on: clingo.Symbol | None = None
+        self.lower = program.length_bound or 0
+        self.improvements = 0
+        self.uavs: list[str] = []
+
+    # -- grounding -----------------------------------------------------------
+
+    def ground(self, horizon: int) -> bool:
+        """Ground up to ``horizon``, a few horizons per call; False when the deadline came first."""
+        g0 = time.perf_counter()
+        try:
+            if self.ground_to < 0:
+                self.ctl.ground([("base", []), ("check", [clingo.Number(0)])])
+                self.ground_to = 0
+                if self.tie_break:
+                    self.ctl.assign_external(clingo.Function("tie_break_on"), False)
+            while self.ground_to < horizon:
+                if self.deadline.check("ground"):
+                    return False
+                last = min(self.ground_to + _GROUND_CHUNK, horizon)
+                parts = [p for t in range(self.ground_to + 1, last + 1) for p in _step_parts(t)]
+                self.ctl.ground(parts)
+                self.ground_to = last
+            return True
+        finally:
+            self.ground_time += time.perf_counter() - g0
+
+    def goal(self, name: str, t: int) -> None:
+        """Switch the goal external ``name(t)`` on (``query`` or ``within``), the previous off."""
+        atom = clingo.Function(name, [clingo.Number(t)])
+        if self.on == atom:
+            return
+        if self.on is not None:
+            self.ctl.assign_external(self.on, False)
+        self.ctl.assign_external(atom, True)
+        self.on = atom
+
+    # -- solving -------------------------------------------------------------
+
+    def solve(
+        self,
+        phase: str,
+        *,
+        conflicts: int | None = None,
+        bound: Sequence[int] | None = None,
+        assumptions: Sequence[tuple[clingo.Symbol, bool]] | Sequence[int] = (),
+        tie_break: bool = False,
+    ) -> _Outcome:
+        """One bounded solve call: at most ``conflicts`` (and the budget, and the deadline)."""
+        limit = self.budget.take(conflicts)
+        if limit == 0:
+            why = "budget" if self.budget.exhausted else "conflicts"
+            return _Outcome((), exhausted=False, unsat=False, stop=why)
+        if self.deadline.check(phase):
+            return _Outcome((), exhausted=False, unsat=False, stop="time")
+        conf = self.ctl.configuration.solve
+        conf.solve_limit = "umax" if limit is None else str(limit)  # type: ignore[union-attr]
+        conf.opt_mode = "opt" if not bound else "opt," + ",".join(map(str, bound))  # type: ignore[union-attr]
+        if tie_break:
+            self.ctl.assign_external(clingo.Function("tie_break_on"), True)
+        found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
+        start = self.deadline.start
+
+        def on_model(model: clingo.Model) -> None:
+            found.append((tuple(model.symbols(shown=True)), tuple(model.cost)))
+            if self.best.first_at is None:
+                self.best.first_at = time.perf_counter() - start
+
+        s0 = time.perf_counter()
+        with self.ctl.solve(  # type: ignore[call-overload]
+            on_model=on_model, async_=True, assumptions=list(assumptions)
+        ) as handle:
+            wait = self.deadline.remaining(phase)
+            finished = handle.wait() if wait is None else handle.wait(wait)
+            if not finished:
+                handle.cancel()
+            result = handle.get()
+        self.solve_time += time.perf_counter() - s0
+        self.calls += 1
+        if tie_break:
+            self.ctl.assign_external(clingo.Function("tie_break_on"), False)
+        conf.solve_limit = "umax"  # type: ignore[union-attr]
+        conf.opt_mode = "opt"  # type: ignore[union-attr]
+        used = self.ctl.statistics["solving"]["solvers"]["conflicts"]
+        self.budget.spend(int(used))
+        self.best.models += len(found)
+        if not finished:
+            self.deadline.fired = True
+            stop: str | None = "time"
+        elif result.exhausted or result.unsatisfiable:
+            stop = None
+        elif limit is not None and self.budget.exhausted:
+            stop = "budget"
+        else:
+            stop = "conflicts"
+        exhausted = finished and bool(result.exhausted)
+        return _Outcome(
+            tuple(found),
+            exhausted=exhausted,
+            unsat=exhausted and not found,
+            stop=stop,
+        )
+
+    def take(self, outcome: _Outcome, horizon: int, *, tie: bool = False) -> bool:
+        """Keep the outcome's last model when it is better; True when it was."""
+        if not outcome.models:
+            return False
+        symbols, cost = outcome.models[-1]
+        objectives = tuple(cost[: self.k])
+        better = not self.best.symbols or objectives < self.best.cost
+        if tie:
+            better = objectives == self.best.cost and (
+                self.best.tie is None or cost[self.k] < self.best.tie
+            )
+        if better:
+            self.best.symbols, self.best.cost, self.best.horizon = symbols, objectives, horizon
+            self.best.tie = cost[self.k] if tie and len(cost) > self.k else None
+            self.best.paths = _paths(symbols)
+        return better
+
+    def report(self, horizon: int, status: ProgressStatus) -> None:
+        if self.progress is not None:
+            cost = self.best.cost if self.best.symbols else ()
+            self.progress(
+                Progress(horizon, status, self.deadline.elapsed(), tuple(cost), self.lower)
+            )
+
+    def stopped(self) -> bool:
+        return self.budget.exhausted or self.deadline.fired
+
+
+@dataclass(frozen=True)
+class _Outcome:
+    models: tuple[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]], ...]
+    exhausted: bool
+    """The search space was exhausted: the last model is optimal (or there is none)."""
+    unsat: bool
+    stop: str | None
+    """Why the call stopped early: ``conflicts`` (its own allowance), ``budget``, ``time``."""
 
 
 def solve_program(
     program: Program,
     *,
     time_limit: float | None = None,
+    deadline: Deadline | None = None,
+    budget: Budget | int | None = DEFAULT_BUDGET,
     progress: Callable[[Progress], None] | None = None,
     options: Sequence[str] = (),
     guide: Mapping[str, Sequence[Point]] | None = None,
 ) -> tuple[_Best, SolveStats]:
-    """Run the incremental search on a compiled program (also used by the benchmark).
+    """Run the search on a compiled program (also used by the benchmark).
 
-    Returns the best model's shown symbols (empty when none) and the statistics.
-    ``options`` are extra clingo options after :data:`SOLVER_OPTIONS` (the
-    benchmark uses them to compare solver configurations). ``guide`` is a known
-    plan (paths over steps ``0..L``, e.g. :func:`uavdsl.solve.greedy.greedy_plan`):
-    with length first, when the search at a horizon up to ``L`` finds neither a
-    plan nor a refutation within :data:`PROBE_CONFLICTS` conflicts, a guided
-    solve at horizon ``L`` (:func:`_guided_solve`) finds a first plan before the
-    search goes on. It never decides optimality (see docs/asp.md).
+    Returns the best model's shown symbols (empty when none) and the
+    statistics. ``options`` are extra clingo options after
+    :data:`SOLVER_OPTIONS`. ``guide`` is a known plan (paths over steps
+    ``0..L``, e.g. :func:`uavdsl.solve.greedy.greedy_plan`): the first plan of
+    the anytime path, and the start of its neighbourhood search. It never
+    decides optimality (see docs/asp.md).
     """
-    start = time.perf_counter()
-    deadline = None if time_limit is None else start + max(time_limit, 0.0)
-    ctl = clingo.Control([*SOLVER_OPTIONS, *options])
-    ctl.add("base", [], program.facts)
-    for module in program.modules:
-        ctl.load(str(module))
-    staleness_first = program.objectives[:1] == ("staleness",)
-    best = _Best()
-    ground_time = solve_time = 0.0
-    calls = 0
-    optimal = False
-    # Horizons below the compiler's proven length bound have no plan: they are
-    # ground without a solve (nothing to search), a few horizons per ground call
-    # so that the deadline is checked in between (a ground call cannot be
-    # interrupted).
+    if deadline is None:
+        deadline = Deadline(time_limit)
+    if not isinstance(budget, Budget):
+        budget = Budget(budget)
+    spent_before = budget.spent
+    run = _Search(program, deadline, budget, progress, options)
     bound = min(program.length_bound or 0, program.horizon + 1)
-    g0 = time.perf_counter()
-    ctl.ground([("base", []), ("check", [clingo.Number(0)])])
-    next_horizon = 1
-    while next_horizon < bound and not _past(deadline):
-        last = min(next_horizon + _GROUND_CHUNK, bound)
-        ctl.ground([part for t in range(next_horizon, last) for part in _step_parts(t)])
-        next_horizon = last
-    ground_time += time.perf_counter() - g0
-    timed_out = next_horizon < bound
-    horizon = next_horizon - 1
-    for t in range(min(next_horizon, bound)):
-        if progress is not None:
-            progress(Progress(t, "unsat", time.perf_counter() - start))
-    guide_length = _guide_length(guide, program, bound)
-    prepared = bound - 1
-    t = bound
-    while t <= (bound - 1 if timed_out else program.horizon):
-        g0 = time.perf_counter()
-        if t > prepared:
-            prepared = horizon = t
-            if t > 0:
-                ctl.ground(_step_parts(t))
-                ctl.release_external(clingo.Function("query", [clingo.Number(t - 1)]))
-            ctl.assign_external(clingo.Function("query", [clingo.Number(t)]), True)
-        s0 = time.perf_counter()
-        ground_time += s0 - g0
-        if _past(deadline):
-            timed_out = True
-            break
-        probe = guide is not None and guide_length is not None and t <= guide_length
-        probe = probe and not best.symbols
-        status = _solve_horizon(
-            ctl, t, best, start, deadline, conflicts=PROBE_CONFLICTS if probe else None
-        )
-        if status == "model":
-            # The probe's conflicts ran out after a plan was found: optimize on
-            # (a new solve call; what the probe learnt is kept).
-            status = _solve_horizon(ctl, t, best, start, deadline)
-        calls += 1
-        solve_time += time.perf_counter() - s0
-        if status == "probed":
-            # Neither a plan nor a refutation came quickly: find a first plan at
-            # the guide's length, then search horizon t again (nothing is lost:
-            # clingo keeps what it learnt).
-            assert guide is not None and guide_length is not None
-            g0 = time.perf_counter()
-            guided = _guided_solve(program, guide, guide_length, best, start, deadline, options)
-            solve_time += time.perf_counter() - g0
-            calls += 1
-            guide_length = None
-            if progress is not None and guided:
-                progress(Progress(guided, "model", time.perf_counter() - start, best.cost))
-            continue
-        if progress is not None:
-            progress(Progress(t, status, time.perf_counter() - start, best.cost))
-        if status == "timeout":
-            timed_out = True
-            break
-        t += 1
-        if status == "unsat":
-            continue
-        if not staleness_first:
-            optimal = True
-            break
-        if best.cost and best.cost[0] == 0:
-            optimal = True
-            break
-    else:
-        # Staleness first: every horizon up to the mission's was solved to optimality.
-        optimal = bool(best.symbols) and staleness_first
-    lp = ctl.statistics["problem"]["lp"] if calls else {"atoms": 0, "rules": 0}
+    staleness_first = program.objectives[:1] == ("staleness",)
+    proven = _solve_once(run, guide) if staleness_first else _length_first(run, bound, guide)
+    tie_proven = False
+    if len(proven) == run.k and run.best.symbols and run.tie_break and not run.stopped():
+        tie_proven = _tie_break(run)
+    optimal = len(proven) == run.k and bool(run.best.symbols)
+    lp = run.ctl.statistics["problem"]["lp"] if run.calls else {"atoms": 0, "rules": 0}
+    cost = run.best.cost + (() if run.best.tie is None else (run.best.tie,))
     stats = SolveStats(
-        horizon=horizon,
-        ground_time=ground_time,
-        solve_time=solve_time,
-        total_time=time.perf_counter() - start,
-        first_plan_time=best.first_at,
+        horizon=run.ground_to,
+        ground_time=run.ground_time,
+        solve_time=run.solve_time,
+        total_time=deadline.elapsed(),
+        first_plan_time=run.best.first_at,
         atoms=int(lp["atoms"]),
         rules=int(lp["rules"]),
-        models=best.models,
-        solve_calls=calls,
-        optimal=optimal and not timed_out,
-        timed_out=timed_out,
-        cost=tuple(best.cost),
+        models=run.best.models,
+        solve_calls=run.calls,
+        optimal=optimal,
+        timed_out=deadline.fired,
+        cost=tuple(cost),
+        proven=proven if run.best.symbols else (),
+        tie_break_proven=tie_proven,
+        budget_exhausted=budget.exhausted,
+        conflicts=budget.spent - spent_before,
+        length_lower_bound=run.lower if run.lower <= program.horizon else None,
+        improvements=run.improvements,
     )
-    return best, stats
+    return run.best, stats
+
+
+def _length_first(
+    run: _Search, bound: int, guide: Mapping[str, Sequence[Point]] | None
+) -> tuple[str, ...]:
+    """Horizons upwards from the bound; the anytime path when a horizon's search is stuck."""
+    program = run.program
+    if not run.ground(max(bound - 1, 0)):
+        return ()
+    for t in range(bound):
+        run.report(t, "unsat")
+    guide_length = _guide_length(guide, program, bound)
+    allowance = PROBE_CONFLICTS
+    t = bound
+    while t <= program.horizon:
+        if not run.ground(t):
+            return ()
+        run.goal("query", t)
+        best_len = _best_length(run)
+        probing = guide_length is not None and not run.best.symbols
+        if best_len is not None and best_len < t:
+            break  # cannot happen: a shorter plan would have satisfied an earlier horizon
+        limit = allowance if (probing or run.improvements or best_len is not None) else None
+        # At the best plan's own length only better staleness is of interest.
+        at_best = best_len == t
+        outcome = run.solve("search", conflicts=limit, bound=run.best.cost if at_best else None)
+        found = run.take(outcome, t)
+        if outcome.unsat and not at_best:
+            run.lower = t + 1
+            run.report(t, "unsat")
+            t += 1
+            continue
+        if outcome.exhausted:
+            # Either the last model is the optimum at t, or (bounded by the best
+            # plan's cost) nothing at t beats the best plan: proven either way.
+            run.lower = t
+            run.report(t, "optimum")
+            return tuple(program.objectives)
+        if found and run.best.symbols and _best_length(run) == t:
+            run.lower = t
+        if outcome.stop in ("budget", "time"):
+            run.report(t, "timeout" if outcome.stop == "time" else "budget")
+            return ("length",) if _best_length(run) == run.lower else ()
+        if found:
+            run.report(t, "model")
+        # Stuck at t (no refutation, no proof): the anytime turn, then t again
+        # with twice the allowance (clingo keeps what it learnt).
+        if not run.best.symbols and guide_length is not None:
+            _seed(run, guide, guide_length)
+            guide_length = None
+        if run.best.symbols and _best_length(run) is not None and _best_length(run) > t:
+            _improve(run, allowance)
+        elif not run.best.symbols:
+            run.report(t, "probed")
+        allowance = max(2 * allowance, 64)
+    return ()
+
+
+def _solve_once(run: _Search, guide: Mapping[str, Sequence[Point]] | None) -> tuple[str, ...]:
+    """Staleness first: ground to the horizon, solve once at ``within(H)`` (anytime turns)."""
+    program = run.program
+    horizon = program.horizon
+    if not run.ground(horizon):
+        return ()
+    run.goal("within", horizon)
+    seeded = False
+    allowance = PROBE_CONFLICTS
+    while True:
+        limit = allowance if (guide is not None or run.best.symbols) else None
+        outcome = run.solve(
+            "search",
+            conflicts=limit,
+            bound=_better_than(run.best.cost) if run.best.symbols else None,
+        )
+        if run.take(outcome, horizon):
+            run.report(_best_length(run) or horizon, "model")
+        if outcome.exhausted:
+            run.report(horizon, "optimum" if run.best.symbols else "unsat")
+            return tuple(program.objectives) if run.best.symbols else ()
+        if outcome.stop in ("budget", "time"):
+            run.report(horizon, "timeout" if outcome.stop == "time" else "budget")
+            return ("staleness",) if run.best.symbols and run.best.cost[0] == 0 else ()
+        if not seeded and guide is not None and not run.best.symbols:
+            length = max((len(p) for p in guide.values()), default=0) - 1
+            if length <= horizon:
+                _seed(run, guide, length, goal=("within", horizon))
+            seeded = True
+        if run.best.symbols:
+            _improve(run, allowance)
+            run.goal("within", horizon)
+        allowance = max(2 * allowance, 64)
+
+
+def _tie_break(run: _Search) -> bool:
+    """Best effort on the tie-break among plans proven optimal; True when that is proven too."""
+    outcome = run.solve(
+        "tie-break", conflicts=TIE_BREAK_CONFLICTS, bound=run.best.cost, tie_break=True
+    )
+    run.take(outcome, run.best.horizon, tie=True)
+    return outcome.exhausted
+
+
+def _seed(
+    run: _Search,
+    guide: Mapping[str, Sequence[Point]],
+    length: int,
+    goal: tuple[str, int] | None = None,
+) -> None:
+    """The greedy plan as the first model: every position assumed, so no search is needed."""
+    if not run.ground(max(length, run.ground_to)):
+        return
+    run.goal(*(goal or ("within", length)))
+    fixed = _fix(run, {u: tuple(p) for u, p in guide.items()}, length, free=lambda u, s: False)
+    outcome = run.solve("seed", conflicts=WINDOW_CONFLICTS, assumptions=fixed)
+    if run.take(outcome, length):
+        run.report(_best_length(run) or length, "improved")
+
+
+def _improve(run: _Search, allowance: int) -> None:
+    """Large-neighbourhood search: re-optimize windows of the best plan for ``allowance`` conflicts.
+
+    Each window frees part of the plan (one UAV's path; a time slice of every
+    path; one UAV in a time slice) and fixes the rest by assumptions; the
+    solve asks for a plan strictly better than the best (``opt`` bound), at
+    ``within(L)`` (plans of length at most ``L``, the best plan's length, or
+    the horizon with staleness first). The windows come in a fixed order, so
+    the search is deterministic.
+    """
+    spent0 = run.budget.spent
+    staleness_first = run.program.objectives[:1] == ("staleness",)
+    while run.budget.spent - spent0 < allowance and not run.stopped():
+        length = _best_length(run)
+        if length is None:
+            return
+        horizon = run.program.horizon if staleness_first else length
+        target = _better_than(run.best.cost)
+        if target is None:
+            return  # nothing can beat cost 0
+        run.goal("within", horizon)
+        improved = False
+        for free in _windows(sorted(run.best.paths), length, run.improvements):
+            fixed = _fix(run, run.best.paths, length, free)
+            outcome = run.solve(
+                "improve", conflicts=WINDOW_CONFLICTS, bound=target, assumptions=fixed
+            )
+            if run.take(outcome, horizon):
+                run.improvements += 1
+                run.report(_best_length(run) or horizon, "improved")
+                improved = True
+                break
+            if run.budget.spent - spent0 >= allowance or run.stopped():
+                return
+        if not improved:
+            return  # a local optimum for these windows: back to the proof search
+
+
+def _windows(uavs: Sequence[str], length: int, salt: int) -> Iterator[Callable[[str, int], bool]]:
+    """The neighbourhoods, in a fixed order: which (UAV, step) a window leaves free."""
+    n = len(uavs)
+    slice_len = max(3, length // 3)
+    starts = list(range(1, max(length - slice_len + 2, 2), max(slice_len // 2, 1)))
+    windows: list[Callable[[str, int], bool]] = []
+    for i in range(n):
+        windows.append(lambda u, s, i=i: u == uavs[i])
+    for a in starts:
+        windows.append(lambda u, s, a=a: a <= s < a + slice_len)
+    if n > 1:
+        for i in range(n):
+            j = (i + 1) % n
+            windows.append(lambda u, s, i=i, j=j: u in (uavs[i], uavs[j]))
+    for a in starts:
+        for i in range(n):
+            windows.append(lambda u, s, a=a, i=i: u == uavs[i] or a <= s < a + slice_len)
+    # Start where the last improvement left off, so that every window gets its turn.
+    k = salt % len(windows)
+    yield from windows[k:] + windows[:k]
+
+
+def _fix(
+    run: _Search,
+    paths: Mapping[str, Sequence[Point]],
+    length: int,
+    free: Callable[[str, int], bool],
+) -> list[int]:
+    """Assumption literals: every (UAV, step) not ``free`` is at its place in ``paths``."""
+    atoms = run.ctl.symbolic_atoms
+    literals: list[int] = []
+    for uav, path in sorted(paths.items()):
+        u = name_term(uav)
+        for s in range(1, length + 1):
+            if free(uav, s):
+                continue
+            p = path[min(s, len(path) - 1)]
+            atom = clingo.Function(
+                "h",
+                [clingo.Function("at", [u, point_term(p)]), clingo.Number(s)],
+            )
+            found = atoms[atom]
+            if found is not None:
+                literals.append(found.literal)
+    return literals
+
+
+def _better_than(cost: Sequence[int]) -> list[int] | None:
+    """An ``opt`` bound admitting only costs lexicographically below ``cost`` (None: none is)."""
+    for i in range(len(cost) - 1, -1, -1):
+        if cost[i] > 0:
+            return [*cost[:i], cost[i] - 1]
+    return None
+
+
+def _best_length(run: _Search) -> int | None:
+    if not run.best.paths:
+        return None
+    return max(len(p) for p in run.best.paths.values()) - 1
+
+
+def _paths(symbols: Sequence[clingo.Symbol]) -> dict[str, tuple[Point, ...]]:
+    """The UAVs' paths up to the plan's length (when every picture has arrived)."""
+    at: dict[str, dict[int, Point]] = {}
+    received: list[int] = []
+    targets = 0
+    for sym in symbols:
+        if sym.match("h", 2) and sym.arguments[0].match("at", 2):
+            fluent, step = sym.arguments
+            at.setdefault(symbol_name(fluent.arguments[0]), {})[symbol_int(step)] = symbol_point(
+                fluent.arguments[1]
+            )
+        elif sym.match("received", 2):
+            received.append(symbol_int(sym.arguments[1]))
+            targets += 1
+    end = max(received, default=0)
+    return {u: tuple(steps[s] for s in range(end + 1) if s in steps) for u, steps in at.items()}
 
 
 def _step_parts(t: int) -> list[tuple[str, list[clingo.Symbol]]]:
@@ -352,138 +761,14 @@ def _step_parts(t: int) -> list[tuple[str, list[clingo.Symbol]]]:
     return [("step", [clingo.Number(t)]), ("check", [clingo.Number(t)])]
 
 
-def _past(deadline: float | None) -> bool:
-    return deadline is not None and time.perf_counter() >= deadline
-
-
 def _guide_length(
     guide: Mapping[str, Sequence[Point]] | None, program: Program, bound: int
 ) -> int | None:
-    """The guide's length when it can help: length first, within ``bound..horizon``."""
-    if guide is None or program.objectives[:1] != ("length",):
+    """The guide's length when it can help: within ``bound..horizon``."""
+    if guide is None:
         return None
     length = max((len(p) for p in guide.values()), default=0) - 1
     return length if bound <= length <= program.horizon else None
-
-
-def _guided_solve(
-    program: Program,
-    guide: Mapping[str, Sequence[Point]],
-    length: int,
-    best: _Best,
-    start: float,
-    deadline: float | None,
-    options: Sequence[str],
-) -> int | None:
-    """Search horizon ``length`` in a separate control whose first descent follows ``guide``.
-
-    The same program, ground to ``length`` at once, plus ``guide_at/3`` facts and
-    a ``#heuristic`` sign preference for them (heuristics change the order of
-    the search, never the answer sets). Runs until its first model, then on for
-    :data:`GUIDE_SHARE` of the time left (or to its optimum). Its best model
-    becomes the anytime answer; it is never reported optimal. Returns the
-    horizon when a model was found.
-    """
-    own = [o for o in options if not o.startswith("--heuristic")]  # the guide needs Domain
-    ctl = clingo.Control([*SOLVER_OPTIONS, *own, *GUIDE_OPTIONS])
-    facts = [program.facts]
-    for uav, path in sorted(guide.items()):
-        u = name_term(uav)
-        facts += [f"guide_at({u},{point_term(p)},{s})." for s, p in enumerate(path)]
-    ctl.add("base", [], "\n".join(facts) + "\n")
-    for module in program.modules:
-        ctl.load(str(module))
-    ctl.add("check", ["t"], "#heuristic h(at(U,L),t) : guide_at(U,L,t). [1,true]")
-    parts = [("base", []), ("check", [clingo.Number(0)])]
-    parts += [part for t in range(1, length + 1) for part in _step_parts(t)]
-    ctl.ground(parts)
-    ctl.assign_external(clingo.Function("query", [clingo.Number(length)]), True)
-    found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
-
-    def on_model(model: clingo.Model) -> None:
-        found.append((tuple(model.symbols(shown=True)), tuple(model.cost)))
-        if best.first_at is None:
-            best.first_at = time.perf_counter() - start
-
-    with ctl.solve(on_model=on_model, async_=True) as handle:  # type: ignore[call-overload]
-        while not handle.wait(0.05):
-            if _past(deadline):
-                break
-            if found:
-                if deadline is not None:
-                    # The first plan is in: improve it for a share of the time left.
-                    handle.wait(GUIDE_SHARE * max(deadline - time.perf_counter(), 0.0))
-                break
-        handle.cancel()
-        handle.get()
-    best.models += len(found)
-    if not found:
-        return None
-    # Without a deadline only the first model counts (how many more arrive
-    # before the cancel depends on timing; the main search decides the answer).
-    symbols, cost = found[-1] if deadline is not None else found[0]
-    if not best.symbols or cost < best.cost:
-        best.symbols, best.cost, best.horizon, best.guided = symbols, cost, length, True
-    return length
-
-
-def _solve_horizon(
-    ctl: clingo.Control,
-    t: int,
-    best: _Best,
-    start: float,
-    deadline: float | None,
-    *,
-    conflicts: int | None = None,
-) -> ProgressStatus:
-    """Optimize at horizon ``t``; the last model clingo reports is the optimum.
-
-    With ``conflicts`` the search stops after that many conflicts: ``probed``
-    when no plan was found by then, ``model`` when one was but not proven
-    optimal (the same configuration otherwise, so the search path is the same
-    as without the limit up to that point).
-    """
-    found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
-    solve = ctl.configuration.solve
-    if conflicts is not None:
-        solve.solve_limit = str(conflicts)  # type: ignore[union-attr]
-
-    def on_model(model: clingo.Model) -> None:
-        found.append((tuple(model.symbols(shown=True)), tuple(model.cost)))
-        if best.first_at is None:
-            best.first_at = time.perf_counter() - start
-
-    with ctl.solve(on_model=on_model, async_=True) as handle:  # type: ignore[call-overload]
-        if deadline is None:
-            handle.wait()
-            finished = True
-        else:
-            finished = handle.wait(max(deadline - time.perf_counter(), 0.0))
-            if not finished:
-                handle.cancel()
-        result = handle.get()
-    if conflicts is not None:
-        solve.solve_limit = "umax"  # type: ignore[union-attr]
-    best.models += len(found)
-    if found:
-        symbols, cost = found[-1]
-        # A later horizon only replaces the best when strictly better (staleness
-        # first); with length first the first satisfiable horizon ends the search,
-        # and its proven optimum is the answer even when a guided solve
-        # (_guided_solve) or the probe at this horizon met a plan as good.
-        again = best.guided or best.horizon == t
-        proven = finished and result.exhausted and again and cost == best.cost
-        if not best.symbols or cost < best.cost or proven:
-            best.symbols, best.cost, best.horizon, best.guided = symbols, cost, t, False
-    if not finished:
-        return "timeout"
-    if result.unsatisfiable:
-        return "unsat"
-    if conflicts is not None and not result.exhausted:
-        # The conflict limit stopped the search (with models found, clingo
-        # still says SAT): nothing is proven.
-        return "model" if found else "probed"
-    return "optimum"
 
 
 def decode_plan(
@@ -492,6 +777,7 @@ def decode_plan(
     symbols: Sequence[clingo.Symbol],
     *,
     optimal: bool,
+    proven: Sequence[str] = (),
 ) -> Plan:
     """Read the plan and the predicted metrics from an answer set's shown symbols.
 
@@ -521,19 +807,27 @@ def decode_plan(
         paths=paths,
         metrics=Metrics(targets=targets, length=length),
         objectives=tuple(program.objectives),
+        proven=tuple(proven),
     )
 
 
 def _no_plan(
-    mission: Mission, program: Program, stats: SolveStats, time_limit: float | None
+    mission: Mission, program: Program, stats: SolveStats, deadline: Deadline, budget: Budget
 ) -> NoPlan:
     """Explain a failed search: what the front end's lint and the compiler's bound can tell."""
     if stats.timed_out:
         return NoPlan(
-            f"no plan found within the time limit of {time_limit:g} s "
-            f"(searched horizons 0..{stats.horizon})",
+            f"no plan found within the time limit of {deadline.seconds:g} s "
+            f"(searched horizons 0..{stats.horizon}; not reproducible)",
             stats=stats,
             suggestion="raise --time-limit",
+        )
+    if stats.budget_exhausted:
+        return NoPlan(
+            f"no plan found within the budget of {budget.total} conflicts "
+            f"(searched horizons 0..{stats.horizon})",
+            stats=stats,
+            suggestion="raise --budget",
         )
     causes = list(_lint_causes(mission))
     bound = program.length_bound

@@ -15,6 +15,10 @@
 
 #defined tie_break/1.
 
+% The tie-break (below) is on unless the driver switches it off: uavdsl proves
+% the objectives with it off, then improves it for a bounded effort only.
+#external tie_break_on. [true]
+
 #show.
 #show taken/2.
 #show received/2.
@@ -55,6 +59,13 @@ together(U,V,t) :- together(U,V,t-1), h(at(U,L),t), h(at(V,L),t).
 % The goal: at the horizon the base has pictures of all targets.
 :- query(t), target(T), not delivered(T,t).
 
+% The same goal without "and not before" (within(t) is never set by clingo's
+% incremental mode): plans of length at most t, compared on every objective.
+% uavdsl's driver uses it to solve once at the mission horizon (staleness
+% first) and to improve a known plan of length t (neighbourhood search).
+#external within(t).
+:- within(t), target(T), not delivered(T,t).
+
 % Lower bound: no plan is shorter than length_bound (computed by the compiler
 % from shortest paths, uavdsl/compile/bounds.py), so those horizons fail at
 % once instead of by search ...
@@ -85,4 +96,4 @@ together(U,V,t) :- together(U,V,t-1), h(at(U,L),t), h(at(V,L),t).
 % costs nothing. Only the aware strategy has a contact model
 % (tie_break(contact) comes from the compiler).
 #minimize{ 1@0,U,t : uav(U), base(B), unfinished(t), not h(in_contact(U,B),t),
-                     tie_break(contact) }.
+                     tie_break(contact), tie_break_on }.
