@@ -25,6 +25,7 @@ from uavdsl.compile import STRATEGIES, compile_mission
 from uavdsl.model import Mission
 from uavdsl.plan import Metrics, Plan
 from uavdsl.solve import NoPlan, PlanResult, Progress, plan_mission
+from uavdsl.solve.budget import DEFAULT_BUDGET, Deadline
 from uavdsl.world import evaluate
 
 __all__ = [
@@ -100,17 +101,49 @@ def _readme(mission: str, strategy: str, command: str) -> str:
     )
 
 
-def _progress_printer(enabled: bool) -> Callable[[Progress], None] | None:
-    if not enabled:
+HEARTBEAT = 10.0
+"""Seconds between progress lines of a long solve when progress is not asked for (not a tty)."""
+
+
+def _progress_printer(enabled: bool | None) -> Callable[[Progress], None] | None:
+    """Progress on stderr: every report (``True``), none (``False``), or, by default on a
+    pipe (``None``), only once a solve has run for :data:`HEARTBEAT` seconds, then at most
+    one line per :data:`HEARTBEAT` seconds (so that a long solve is never silent)."""
+    if enabled is False:
         return None
+    last = [0.0]
 
     def show(report: Progress) -> None:
-        cost = f" cost {list(report.cost)}" if report.cost and report.status != "unsat" else ""
-        typer.echo(
-            f"horizon {report.horizon}: {report.status}{cost} ({report.elapsed:.2f}s)", err=True
-        )
+        if enabled is None:
+            if report.elapsed - last[0] < HEARTBEAT:
+                return
+            last[0] = report.elapsed
+        typer.echo(progress_line(report), err=True)
 
     return show
+
+
+def progress_line(report: Progress) -> str:
+    """``horizon 14: improved cost [15, 3], lower bound 13 (gap 2 steps, 15.4%) (2.31s)``."""
+    line = f"horizon {report.horizon}: {report.status}"
+    if report.cost and report.status != "unsat":
+        line += f" cost {list(report.cost)}"
+    if report.lower_bound is not None and report.status != "unsat":
+        line += f", lower bound {report.lower_bound}"
+        gap = _gap((), report.lower_bound, length=report.length)
+        if gap is not None:
+            line += f" ({gap})"
+    return f"{line} ({report.elapsed:.2f}s)"
+
+
+def _gap(cost: tuple[int, ...] | list[int], lower: int, *, length: int | None = None) -> str | None:
+    """The gap between a plan's length and the lower bound, in steps and percent."""
+    value = length if length is not None else (cost[0] if cost else None)
+    if value is None:
+        return None
+    steps = value - lower
+    pct = 100.0 * steps / lower if lower > 0 else 0.0
+    return f"gap {steps} step{'' if steps == 1 else 's'}, {pct:.1f}%"
 
 
 @app.command("plan")
@@ -122,8 +155,22 @@ def plan_command(
     ] = StrategyChoice.AWARE,
     time_limit: Annotated[
         float | None,
-        typer.Option("--time-limit", min=0.0, help="Seconds per strategy; then the best so far."),
+        typer.Option(
+            "--time-limit",
+            min=0.0,
+            help="Seconds for the whole command, from its start: then the best plan so far"
+            " (marked not reproducible).",
+        ),
     ] = None,
+    budget: Annotated[
+        int,
+        typer.Option(
+            "--budget",
+            min=0,
+            metavar="CONFLICTS",
+            help="Solver conflicts per strategy (deterministic: the same plan on every machine).",
+        ),
+    ] = DEFAULT_BUDGET,
     output_format: Annotated[
         PlanFormat, typer.Option("--format", help="Output format on stdout.")
     ] = PlanFormat.TEXT,
@@ -145,18 +192,23 @@ def plan_command(
 
     Exit 0: plan found (also when not proven optimal); 1: no plan; 2: cannot run.
     """
+    deadline = Deadline(time_limit)  # one deadline for the whole command, from its start
     try:
         mission = load_mission(mission_file)
     except CannotRun as exc:
         exit_cannot_run(exc)
-    show = _progress_printer(sys.stderr.isatty() if progress is None else progress)
+    if progress is None and sys.stderr.isatty():
+        progress = True
+    show = _progress_printer(progress)
     strategies = STRATEGIES if strategy is StrategyChoice.ALL else (strategy.value,)
     results: dict[str, PlanResult | NoPlan] = {}
-    for s in strategies:
+    for i, s in enumerate(strategies):
+        share = deadline.share(len(strategies) - i) if len(strategies) > 1 else deadline
         try:
-            results[s] = plan_mission(mission, s, time_limit=time_limit, progress=show)
+            results[s] = plan_mission(mission, s, deadline=share, budget=budget, progress=show)
         except NoPlan as exc:
             results[s] = exc
+        deadline.fired = deadline.fired or share.fired
     if strategy is StrategyChoice.ALL:
         document = comparison_document(mission, results, stats=stats)
         text = format_comparison_text(mission, results, stats=stats)
@@ -168,7 +220,12 @@ def plan_command(
             else _no_plan_document(mission, strategy.value, outcome, stats)
         )
         text = (
-            format_plan_text(mission, outcome.plan, outcome.stats.to_dict() if stats else None)
+            format_plan_text(
+                mission,
+                outcome.plan,
+                outcome.stats.to_dict() if stats else None,
+                lower=outcome.stats.length_lower_bound,
+            )
             if isinstance(outcome, PlanResult)
             else _no_plan_text(strategy.value, outcome)
         )
@@ -215,6 +272,7 @@ def _no_plan_document(mission: Mission, strategy: str, exc: NoPlan, stats: bool)
         "strategy": strategy,
         "message": exc.message,
         "timed_out": exc.timed_out,
+        **({"reproducible": False} if exc.timed_out else {}),
         "causes": list(exc.causes),
         "suggestion": exc.suggestion,
     }
@@ -240,7 +298,27 @@ def _num(value: int | None) -> str:
     return "-" if value is None else str(value)
 
 
-def format_plan_text(mission: Mission, plan: Plan, stats: dict[str, Any] | None = None) -> str:
+def _proof_lines(plan: Plan, lower: int | None) -> list[str]:
+    """What is proven of a plan that is not proven optimal, and whether it is reproducible."""
+    lines = []
+    if not plan.optimal:
+        proven = ", ".join(plan.proven or ()) or "none"
+        lines.append(f"proven: {proven}")
+        if lower is not None and plan.metrics.length is not None:
+            gap = _gap((), lower, length=plan.metrics.length)
+            lines.append(f"lower bound on length: {lower} ({gap})")
+    if not plan.reproducible:
+        lines.append("reproducible: no (stopped by the time limit; a --budget run is reproducible)")
+    return lines
+
+
+def format_plan_text(
+    mission: Mission,
+    plan: Plan,
+    stats: dict[str, Any] | None = None,
+    *,
+    lower: int | None = None,
+) -> str:
     """Per-step table (UAV locations by label, who is in contact with the base), then metrics."""
     evaluation = evaluate(mission, plan.paths, plan.strategy, until=plan.steps, stop_at_goal=False)
     header = f"mission {mission.name}, strategy {plan.strategy}: {plan.steps} steps"
@@ -257,6 +335,7 @@ def format_plan_text(mission: Mission, plan: Plan, stats: dict[str, Any] | None 
     lines = [header, "", *_table(rows), ""]
     lines += _metrics_lines(plan.metrics)
     lines.append(f"optimal: {'yes' if plan.optimal else 'no (not proven optimal)'}")
+    lines += _proof_lines(plan, lower)
     if stats:
         lines.append("")
         lines += [f"{k}: {v}" for k, v in stats.items()]
@@ -330,6 +409,8 @@ def format_comparison_text(
                 "yes" if r.plan.optimal else "no",
             ]
         )
+        if not r.plan.reproducible:
+            notes.append(f"{s}: not reproducible (the time limit stopped the search)")
         if stats:
             notes.append(f"{s}: {r.stats.to_dict()}")
     lines = [f"mission {mission.name}: plans by strategy, executed in the real world", ""]

@@ -156,9 +156,14 @@ def simulate_command(
         ),
     ] = None,
     time_limit: Annotated[
-        float,
-        typer.Option("--time-limit", min=0.01, help="Seconds allowed to each reasoning call."),
-    ] = DEFAULT_TIME_LIMIT,
+        float | None,
+        typer.Option(
+            "--time-limit",
+            min=0.01,
+            help=f"Seconds allowed to each reasoning call (default {DEFAULT_TIME_LIMIT:g}),"
+            " and to the first plan when given.",
+        ),
+    ] = None,
 ) -> None:
     """Simulate a mission: agents observe, explain surprises and replan (spec section 6)."""
     try:
@@ -169,10 +174,12 @@ def simulate_command(
             from uavdsl.solve.planner import NoPlan, plan_mission
 
             try:
-                plan = plan_mission(mission, strategy.value).plan
+                # The first plan is one reasoning call too: the same limit bounds it.
+                plan = plan_mission(mission, strategy.value, time_limit=time_limit).plan
             except NoPlan as exc:
                 raise CannotRun(f"{mission_file}: no initial plan: {exc.message}") from None
-        report = simulate(mission, plan, replan=not no_replan, seed=seed, time_limit=time_limit)
+        agent_limit = DEFAULT_TIME_LIMIT if time_limit is None else time_limit
+        report = simulate(mission, plan, replan=not no_replan, seed=seed, time_limit=agent_limit)
     except CannotRun as exc:
         exit_cannot_run(exc)
     except PlanMismatch as exc:

@@ -101,6 +101,8 @@ class Progress:
     cost: tuple[int, ...] = ()
     lower_bound: int | None = None
     """The proven lower bound on the length at that moment (``None``: none known)."""
+    length: int | None = None
+    """The best plan's length at that moment (``None``: no plan yet)."""
 
 
 @dataclass(frozen=True)
@@ -263,13 +265,18 @@ def plan_mission(
     best, stats = solve_program(
         program, deadline=deadline, budget=clock, progress=progress, guide=guide
     )
-    if best.symbols:
+    greedy_cost = None
+    if first is not None and first.length <= mission.horizon:
+        values = {"length": first.length, "staleness": first.staleness}
+        greedy_cost = tuple(values[o] for o in program.objectives)
+    if best.symbols and (greedy_cost is None or stats.optimal or best.cost <= greedy_cost):
         plan = decode_plan(
             mission, program, best.symbols, optimal=stats.optimal, proven=stats.proven
         )
-    elif first is not None and first.length <= mission.horizon:
-        # Not even the greedy plan made it into the solver (the deadline came
-        # first): it is still a plan, measured exactly by the world model.
+    elif first is not None and greedy_cost is not None:
+        # The search stopped before it had a plan as good as the greedy one (or
+        # before the greedy plan was in the solver): the greedy plan is still a
+        # plan, measured exactly by the world model.
         plan = _greedy_as_plan(mission, program, first.paths)
     else:
         raise _no_plan(mission, program, stats, deadline, clock)
@@ -291,6 +298,7 @@ def _greedy_as_plan(
         paths={u: tuple(paths[u]) for u in mission.uavs},
         metrics=metrics,
         objectives=tuple(program.objectives),
+        proven=(),
     )
 
 
@@ -449,7 +457,14 @@ class _Search:
         if self.progress is not None:
             cost = self.best.cost if self.best.symbols else ()
             self.progress(
-                Progress(horizon, status, self.deadline.elapsed(), tuple(cost), self.lower)
+                Progress(
+                    horizon,
+                    status,
+                    self.deadline.elapsed(),
+                    tuple(cost),
+                    self.lower,
+                    _best_length(self),
+                )
             )
 
     def stopped(self) -> bool:
@@ -586,10 +601,17 @@ def _solve_once(run: _Search, guide: Mapping[str, Sequence[Point]] | None) -> tu
     if not run.ground(horizon):
         return ()
     run.goal("within", horizon)
-    seeded = False
+    if guide is not None:
+        # Everything is ground already: the greedy plan is the first plan, and
+        # its cost the first bound of the search.
+        length = max((len(p) for p in guide.values()), default=0) - 1
+        if length <= horizon:
+            _seed(run, guide, length, goal=("within", horizon))
     allowance = PROBE_CONFLICTS
     while True:
         limit = allowance if (guide is not None or run.best.symbols) else None
+        if run.best.symbols and _better_than(run.best.cost) is None:
+            return tuple(program.objectives)  # every objective is 0: nothing can be better
         outcome = run.solve(
             "search",
             conflicts=limit,
@@ -603,11 +625,6 @@ def _solve_once(run: _Search, guide: Mapping[str, Sequence[Point]] | None) -> tu
         if outcome.stop in ("budget", "time"):
             run.report(horizon, "timeout" if outcome.stop == "time" else "budget")
             return ("staleness",) if run.best.symbols and run.best.cost[0] == 0 else ()
-        if not seeded and guide is not None and not run.best.symbols:
-            length = max((len(p) for p in guide.values()), default=0) - 1
-            if length <= horizon:
-                _seed(run, guide, length, goal=("within", horizon))
-            seeded = True
         if run.best.symbols:
             _improve(run, allowance)
             run.goal("within", horizon)
@@ -651,7 +668,7 @@ def _improve(run: _Search, allowance: int) -> None:
     """
     spent0 = run.budget.spent
     staleness_first = run.program.objectives[:1] == ("staleness",)
-    while run.budget.spent - spent0 < allowance and not run.stopped():
+    while not run.stopped():  # at least one window per turn, then while allowance remains
         length = _best_length(run)
         if length is None:
             return
