@@ -152,3 +152,38 @@ def test_planner_matches_exhaustive_on_random_tiny_missions(
     assert (value if mission.objectives[0] == "length" else value[::-1]) == expected
     assert result.plan.optimal
     assert_checked(mission, result.plan)
+
+
+# The anytime path: the proof search gives up at once (no conflicts), so the
+# greedy plan and the neighbourhood search run first, under budgets that stop
+# them at every stage. Whatever comes back is a real plan, never better than
+# the exhaustive optimum, and every level it claims proven is the optimum's.
+ANYTIME_BUDGETS = (0, 1, 50, 500, None)
+
+
+@pytest.mark.parametrize("order", ORDERS, ids=lambda o: o[0] + "_first")
+@pytest.mark.parametrize("strategy", STRATEGIES)
+@pytest.mark.parametrize("name", sorted(MISSIONS))
+def test_anytime_path_never_claims_a_proof_it_does_not_have(
+    name: str, strategy: str, order: tuple, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from uavdsl.solve import planner
+
+    monkeypatch.setattr(planner, "PROBE_CONFLICTS", 0)
+    mission = replace(MISSIONS[name], objectives=order)
+    expected = best_metrics(mission, model=strategy, objectives=order)
+    assert expected is not None
+    for budget in ANYTIME_BUDGETS:
+        result = plan_mission(mission, strategy, budget=budget)
+        metrics = result.plan.metrics
+        value = (metrics.length, metrics.staleness)
+        if order[0] == "staleness":
+            value = value[::-1]
+        assert value >= expected, (budget, value, expected)
+        proven = result.plan.proven or ()
+        assert proven == tuple(order[: len(proven)])
+        assert value[: len(proven)] == expected[: len(proven)], (budget, proven)
+        assert result.plan.optimal == (len(proven) == len(order))
+        assert_checked(mission, result.plan)
+    # With no budget the anytime path still ends in the proven optimum.
+    assert result.plan.optimal and value == expected
