@@ -32,14 +32,17 @@ import time
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
-from baseline.encoding import compile_baseline
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))  # this checkout's uavdsl
 
-from uavdsl.checks.lint import base_contact_locations, earliest_arrival
-from uavdsl.compile import Program, compile_mission
-from uavdsl.model import Mission, Point, squared_distance
-from uavdsl.solve.greedy import greedy_plan
-from uavdsl.solve.planner import Progress, decode_plan, solve_program
-from uavdsl.world import check_plan
+from baseline.encoding import compile_baseline  # noqa: E402
+
+from uavdsl.checks.lint import base_contact_locations, earliest_arrival  # noqa: E402
+from uavdsl.compile import Program, compile_mission  # noqa: E402
+from uavdsl.model import Mission, Point, squared_distance  # noqa: E402
+from uavdsl.solve.budget import Deadline  # noqa: E402
+from uavdsl.solve.greedy import greedy_plan  # noqa: E402
+from uavdsl.solve.planner import Progress, decode_plan, solve_program  # noqa: E402
+from uavdsl.world import check_plan  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "bench" / "results" / "planner.json"
@@ -78,6 +81,15 @@ SCALING = [
     Instance(4, 8, 15, horizon=28),
     Instance(5, 10, 17, horizon=34),
     Instance(6, 12, 20, horizon=40),
+]
+
+# Issue 11's sizes: 3 UAVs and 4 targets from 18x18 to 30x30 (the horizon a
+# little above the greedy plan's length, so that it is never the limit).
+LARGE = [
+    Instance(3, 4, 18, horizon=40),
+    Instance(3, 4, 20, horizon=52),
+    Instance(3, 4, 25, horizon=54),
+    Instance(3, 4, 30, horizon=64),
 ]
 
 # Relay-to-relay offsets (in lattice steps) that keep a new relay linked to an
@@ -190,6 +202,10 @@ def picture(mission: Mission) -> str:
     return "\n".join(" ".join(mark.get((x, y), ".") for x in xs) for y in reversed(ys))
 
 
+CHECKPOINTS = (10.0, 30.0, 60.0)
+"""Seconds at which the best plan and the lower bound so far are reported."""
+
+
 def run(
     program: Program,
     mission: Mission,
@@ -200,20 +216,38 @@ def run(
 ) -> dict:
     """Solve one encoding of one instance within ``cap`` seconds; check the plan found.
 
-    ``guided``: as ``plan_mission`` does, with the greedy plan as the guide
-    (our encoding only; the greedy construction's time counts).
+    ``guided``: as ``plan_mission`` does, with the greedy plan as the first plan
+    and the start of the neighbourhood search (our encoding only; the greedy
+    construction's time counts). No conflict budget: the cap is the limit.
+    The timeline of better plans and lower bounds gives the best plan and the
+    bound at each of :data:`CHECKPOINTS`.
     """
     reports: list[Progress] = []
-    t0 = time.perf_counter()
+    deadline = Deadline(cap)
     first = greedy_plan(mission, "aware") if guided else None
+    greedy_at = deadline.elapsed() if first is not None else None
     guide = None if first is None else first.paths
-    cap_left = cap - (time.perf_counter() - t0)
     best, stats = solve_program(
-        program, time_limit=cap_left, progress=reports.append, options=options, guide=guide
+        program,
+        deadline=deadline,
+        budget=None,
+        progress=reports.append,
+        options=options,
+        guide=guide,
     )
+    timeline = []
+    if first is not None:
+        timeline.append((greedy_at, first.length, first.staleness, program.length_bound))
+    for r in reports:
+        if r.cost and r.length is not None:
+            staleness = r.cost[1] if program.objectives[0] == "length" else r.cost[0]
+            timeline.append((r.elapsed, r.length, staleness, r.lower_bound))
+    proof = next((r.elapsed for r in reports if r.status == "optimum"), None)
+    first_plan = min((t for t in (greedy_at, stats.first_plan_time) if t is not None), default=None)
     out: dict = {
-        "first_plan": stats.first_plan_time,
-        "optimum": stats.total_time if stats.optimal else None,
+        "first_plan": first_plan,
+        "first_model": stats.first_plan_time,
+        "optimum": proof if stats.optimal else None,
         "optimal": stats.optimal,
         "atoms": stats.atoms,
         "rules": stats.rules,
@@ -221,14 +255,42 @@ def run(
         "ground_time": round(stats.ground_time, 3),
         "solve_time": round(stats.solve_time, 3),
         "total_time": stats.total_time,
+        "conflicts": stats.conflicts,
+        "improvements": stats.improvements,
+        "lower_bound": stats.length_lower_bound,
     }
+    plan = None
     if best.symbols:
         plan = decode_plan(mission, program, best.symbols, optimal=stats.optimal)
+        if first is not None and (first.length, first.staleness) < (
+            plan.metrics.length,
+            plan.metrics.staleness,
+        ):
+            plan = None  # the greedy plan is better: it is the answer (as plan_mission does)
+    if plan is not None:
         check = check_plan(mission, plan)
         assert check.valid, (mission.name, program.modules, check.to_dict())
         out["length"], out["staleness"] = plan.metrics.length, plan.metrics.staleness
+    elif first is not None:
+        out["length"], out["staleness"] = first.length, first.staleness
     else:
         out["length"] = out["staleness"] = None
+    for checkpoint in CHECKPOINTS:
+        known = [x for x in timeline if x[0] <= checkpoint]
+        if checkpoint > cap or not known:
+            out[f"at_{checkpoint:g}s"] = None
+            continue
+        length, staleness = min((x[1], x[2]) for x in known)
+        lower = max((x[3] for x in known if x[3] is not None), default=None)
+        if stats.optimal and proof is not None and proof <= checkpoint:
+            lower = length
+        out[f"at_{checkpoint:g}s"] = {
+            "length": length,
+            "staleness": staleness,
+            "lower_bound": lower,
+            "gap_steps": None if lower is None else length - lower,
+            "gap_percent": None if not lower else round(100.0 * (length - lower) / lower, 1),
+        }
     if profile:
         out["horizons"] = [
             {"horizon": r.horizon, "status": r.status, "elapsed": round(r.elapsed, 3)}
@@ -320,15 +382,91 @@ def _fmt(x) -> str:
     return f"{x:.2f}" if isinstance(x, float) else str(x)
 
 
+ENCODINGS = ("ours", "neighbour", "naive")
+"""Our encoding, the neighbour-restricted baseline (the one to beat), the naive baseline."""
+
+
+def _instances(args) -> list[tuple[str, Mission, Instance | None]]:
+    specs = SCALING[:3] if args.quick else SCALING + LARGE
+    instances = [("paper", paper_mission(), None)]
+    instances += [(s.label, generated_mission(s), s) for s in specs]
+    if args.only:
+        instances = [i for i in instances if i[0] in args.only]
+    return instances
+
+
+def _program(encoding: str, mission: Mission) -> Program:
+    if encoding == "ours":
+        return compile_mission(mission, "aware")
+    return compile_baseline(mission, encoding)
+
+
+def worker(request: dict) -> dict:
+    """One encoding on one instance in this process: the figures plus the peak memory (MB)."""
+    import resource
+
+    if request["instance"] == "paper":
+        mission = paper_mission()
+    else:
+        mission = generated_mission(Instance(**request["parameters"]))
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    cpu0 = time.process_time()
+    t0 = time.perf_counter()
+    program = _program(request["encoding"], mission)
+    compile_time = time.perf_counter() - t0
+    out = run(
+        program,
+        mission,
+        request["cap"] - compile_time,
+        guided=request["encoding"] == "ours" and request["guided"],
+        options=request["options"],
+    )
+    out["compile_time"] = round(compile_time, 3)
+    out["cpu_time"] = round(time.process_time() - cpu0, 3)
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    out["peak_mb"] = round(peak / 1024, 1)
+    out["start_mb"] = round(before / 1024, 1)
+    return out
+
+
+def _in_subprocess(label: str, spec: Instance | None, encoding: str, args) -> dict | None:
+    """:func:`worker` in a fresh interpreter, so that peak memory is this run's alone."""
+    import subprocess
+
+    request = {
+        "instance": label,
+        "parameters": None if spec is None else asdict(spec),
+        "encoding": encoding,
+        "cap": args.cap,
+        "guided": not args.no_guide,
+        "options": args.clingo,
+    }
+    try:
+        done = subprocess.run(
+            [sys.executable, __file__, "--worker", json.dumps(request)],
+            capture_output=True,
+            text=True,
+            timeout=args.cap * 2 + 120,
+            check=False,
+        )
+    except subprocess.TimeoutExpired:
+        return {"error": "timeout"}
+    lines = [x for x in done.stdout.splitlines() if x.startswith("{")]
+    if done.returncode != 0 or not lines:
+        return {"error": (done.stderr or done.stdout).strip().splitlines()[-1:]}
+    return json.loads(lines[-1])
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--cap", type=float, default=30.0, help="seconds per encoding and instance")
+    parser.add_argument("--cap", type=float, default=60.0, help="seconds per encoding and instance")
     parser.add_argument("--quick", action="store_true", help="only the four smallest instances")
     parser.add_argument("--only", action="append", help="only this instance label (repeatable)")
-    parser.add_argument("--no-baseline", action="store_true", help="skip the baseline encoding")
-    parser.add_argument("--profile", action="store_true", help="time per horizon")
+    parser.add_argument("--no-baseline", action="store_true", help="skip both baseline encodings")
+    parser.add_argument("--no-naive", action="store_true", help="skip the naive baseline")
+    parser.add_argument("--profile", action="store_true", help="time per horizon (in-process)")
     parser.add_argument(
-        "--no-guide", action="store_true", help="our encoding without the greedy guide"
+        "--no-guide", action="store_true", help="our encoding without the greedy plan"
     )
     parser.add_argument("--instances", action="store_true", help="describe the instances only")
     parser.add_argument(
@@ -337,14 +475,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--clingo", action="append", default=[], help="extra clingo option for our encoding"
     )
+    parser.add_argument("--worker", help=argparse.SUPPRESS)
+    parser.add_argument(
+        "--output", type=Path, default=RESULTS, help="where to write the JSON results"
+    )
     args = parser.parse_args(argv)
 
-    specs = SCALING[:3] if args.quick else SCALING
-    instances = [("paper", paper_mission(), None)]
-    instances += [(s.label, generated_mission(s), s) for s in specs]
-    if args.only:
-        instances = [i for i in instances if i[0] in args.only]
+    if args.worker:
+        print(json.dumps(worker(json.loads(args.worker))))
+        return 0
 
+    instances = _instances(args)
     if args.ablation:
         rows = ablation(instances, args.cap)
         out = RESULTS.with_name("planner-ablation.json")
@@ -354,49 +495,51 @@ def main(argv: list[str] | None = None) -> int:
 
     if args.instances:
         for label, mission, _ in instances:
-            print(f"{label}: {describe(mission)}")
+            first = greedy_plan(mission, "aware")
+            greedy = None if first is None else (first.length, first.staleness)
+            print(f"{label}: {describe(mission)} greedy (length, staleness): {greedy}")
             print(picture(mission), end="\n\n")
         return 0
 
+    encodings = [e for e in ENCODINGS if not (args.no_baseline and e != "ours")]
+    if args.no_naive and "naive" in encodings:
+        encodings.remove("naive")
     rows = []
     for label, mission, spec in instances:
-        ours = run(
-            compile_mission(mission, "aware"),
-            mission,
-            args.cap,
-            args.profile,
-            args.clingo,
-            guided=not args.no_guide,
-        )
-        if args.no_baseline:
-            base = None
-        else:
-            base = run(compile_baseline(mission), mission, args.cap, args.profile, guided=False)
-        if base is not None and ours["optimal"] and base["optimal"]:
-            same = (ours["length"], ours["staleness"]) == (base["length"], base["staleness"])
-            assert same, (label, ours, base)
+        results = {e: _in_subprocess(label, spec, e, args) for e in encodings}
+        ours = results["ours"]
+        for name in ("neighbour", "naive"):
+            other = results.get(name)
+            if ours and other and ours.get("optimal") and other.get("optimal"):
+                same = (ours["length"], ours["staleness"]) == (other["length"], other["staleness"])
+                assert same, (label, name, ours, other)
         row = {
             "instance": label,
             "parameters": None if spec is None else asdict(spec),
             **describe(mission),
-            "ours": ours,
-            "baseline": base,
-            **_speedups(ours, base, args.cap),
+            **results,
         }
+        for name in ("neighbour", "naive"):
+            row |= _speedups(ours, results.get(name), args.cap, name)
         rows.append(row)
         _print_row(row)
         sys.stdout.flush()
 
-    if args.only or args.no_baseline or args.clingo or args.no_guide:
+    if args.only or args.clingo or args.no_guide:
         return 0
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    doc = {"cap_seconds": args.cap, "generated": time.strftime("%Y-%m-%d"), "rows": rows}
-    RESULTS.write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
-    print(f"\nwrote {RESULTS.relative_to(ROOT)}")
+    args.output.parent.mkdir(parents=True, exist_ok=True)
+    doc = {
+        "cap_seconds": args.cap,
+        "checkpoints": list(CHECKPOINTS),
+        "generated": time.strftime("%Y-%m-%d"),
+        "rows": rows,
+    }
+    args.output.write_text(json.dumps(doc, indent=2) + "\n", encoding="utf-8")
+    print(f"\nwrote {args.output}")
     return 0
 
 
-def _speedups(ours: dict, base: dict | None, cap: float) -> dict:
+def _speedups(ours: dict | None, base: dict | None, cap: float, name: str) -> dict:
     """Baseline time / our time, for the first plan and for the proven optimum.
 
     When the baseline hit the cap and we did not, the ratio is a lower bound
@@ -404,42 +547,60 @@ def _speedups(ours: dict, base: dict | None, cap: float) -> dict:
     """
     out: dict = {}
     for key in ("first_plan", "optimum"):
-        mine = ours[key]
-        theirs = None if base is None else base[key]
+        mine = None if not ours or "error" in ours else ours.get(key)
+        theirs = None if not base or "error" in base else base.get(key)
+        field = f"speedup_{name}_{key}"
         if mine is None or base is None:
-            out[f"speedup_{key}"], out[f"speedup_{key}_at_least"] = None, False
+            out[field], out[f"{field}_at_least"] = None, False
         elif theirs is None:
-            out[f"speedup_{key}"], out[f"speedup_{key}_at_least"] = cap / mine, True
+            out[field], out[f"{field}_at_least"] = cap / max(mine, 1e-3), True
         else:
-            out[f"speedup_{key}"], out[f"speedup_{key}_at_least"] = theirs / mine, False
+            out[field], out[f"{field}_at_least"] = theirs / max(mine, 1e-3), False
     return out
 
 
-_HEADER = (
-    f"{'instance':<12} {'H':>3} {'L*':>3} {'S*':>3} {'atoms':>7} {'rules':>7} {'first':>6}"
-    f" {'opt':>6} | {'atoms':>7} {'rules':>8} {'first':>6} {'opt':>6} | {'first':>7} {'opt':>7}"
-)
-
-
-def _ratio(row: dict, key: str) -> str:
-    value = row[f"speedup_{key}"]
+def _ratio(row: dict, field: str) -> str:
+    value = row.get(field)
     if value is None:
         return "-"
-    return f"{'>' if row[f'speedup_{key}_at_least'] else ''}{value:.0f}x"
+    return f"{'>' if row[f'{field}_at_least'] else ''}{value:.0f}x"
+
+
+def _at(result: dict | None, checkpoint: float) -> str:
+    point = None if not result else result.get(f"at_{checkpoint:g}s")
+    if not point:
+        return "-"
+    gap = "" if point["gap_percent"] is None else f" {point['gap_percent']:.0f}%"
+    return f"{point['length']}/{point['staleness']} >={_fmt(point['lower_bound'])}{gap}"
+
+
+_HEADER = (
+    f"{'instance':<12} {'H':>3} {'LB':>3} {'L*':>3} {'S*':>3} {'first':>6} {'proof':>6}"
+    f" {'@10s':>14} {'@30s':>14} {'@60s':>14} {'MB':>6} | {'nb first':>8} {'nb proof':>8}"
+    f" {'nb MB':>6} | {'nv proof':>8} | {'x nb':>6} {'x nv':>6}"
+)
 
 
 def _print_row(row: dict) -> None:
     if not hasattr(_print_row, "done"):
-        print(f"{'':<21}uavdsl encoding{'':<16}| baseline encoding{'':<16}| speed-up")
+        print(
+            "ours: L*/S* best plan, first plan / proof (s), best plan >= lower bound at 10/30/60 s;"
+        )
+        print("nb: neighbour-restricted baseline, nv: naive baseline; x: proof-time ratio")
         print(_HEADER)
         _print_row.done = True  # type: ignore[attr-defined]
-    o, b = row["ours"], row["baseline"] or {}
+    o = row.get("ours") or {}
+    nb = row.get("neighbour") or {}
+    nv = row.get("naive") or {}
     print(
-        f"{row['instance']:<12} {row['horizon']:>3} {_fmt(o['length']):>3}"
-        f" {_fmt(o['staleness']):>3} {o['atoms']:>7} {o['rules']:>7} {_fmt(o['first_plan']):>6}"
-        f" {_fmt(o['optimum']):>6} | {b.get('atoms', '-'):>7} {b.get('rules', '-'):>8}"
-        f" {_fmt(b.get('first_plan')):>6} {_fmt(b.get('optimum')):>6}"
-        f" | {_ratio(row, 'first_plan'):>7} {_ratio(row, 'optimum'):>7}"
+        f"{row['instance']:<12} {row['horizon']:>3} {_fmt(row['length_bound']):>3}"
+        f" {_fmt(o.get('length')):>3} {_fmt(o.get('staleness')):>3}"
+        f" {_fmt(o.get('first_plan')):>6} {_fmt(o.get('optimum')):>6}"
+        f" {_at(o, 10):>14} {_at(o, 30):>14} {_at(o, 60):>14} {_fmt(o.get('peak_mb')):>6}"
+        f" | {_fmt(nb.get('first_plan')):>8} {_fmt(nb.get('optimum')):>8}"
+        f" {_fmt(nb.get('peak_mb')):>6} | {_fmt(nv.get('optimum')):>8}"
+        f" | {_ratio(row, 'speedup_neighbour_optimum'):>6}"
+        f" {_ratio(row, 'speedup_naive_optimum'):>6}"
     )
 
 

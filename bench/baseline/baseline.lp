@@ -3,9 +3,14 @@
 %
 % Compared with uavdsl/compile/asp: no precomputation (links are computed from
 % coordinates at every step for every pair of radio nodes), the recursive
-% in_contact over all radio nodes, pairwise picture sharing, moves generated to
-% every location and filtered by executability, no lower bound, no symmetry
-% breaking. Same objectives, goal and shown atoms, so the same driver runs it.
+% in_contact over all radio nodes, pairwise picture sharing, no lower bound, no
+% symmetry breaking. Same objectives, goal and shown atoms, so the same driver
+% runs it.
+%
+% Two move generators (bench/baseline/encoding.py picks one with a fact):
+% "neighbour" (the baseline to beat) chooses a move only among the neighbours
+% of where the UAV is; "naive" chooses among every location and filters
+% afterwards, as the first version of this encoding did.
 
 #include <incmode>.
 
@@ -19,11 +24,16 @@ node(N) :- base(N).
 node(N) :- relay(N).
 node(N) :- uav(N).
 h(at(U,L),0) :- start(U,L).
+reach(U,L,0) :- start(U,L).
 
 #program step(t).
 
-{ o(move(U,L),t-1) : location(L) } 1 :- uav(U).
-:- o(move(U,L),t-1), h(at(U,L0),t-1), not neighbour(L0,L).
+{ o(move(U,L),t-1) : location(L) } 1 :- uav(U), moves(naive).
+:- o(move(U,L),t-1), h(at(U,L0),t-1), not neighbour(L0,L), moves(naive).
+{ o(move(U,L),t-1) : reach(U,L0,t-1), neighbour(L0,L) } 1 :- uav(U), moves(neighbour).
+:- o(move(U,L),t-1), h(at(U,L0),t-1), not neighbour(L0,L), moves(neighbour).
+reach(U,L,t) :- reach(U,L0,t-1), neighbour(L0,L).
+reach(U,L,t) :- reach(U,L,t-1).
 h(at(U,L),t) :- o(move(U,L),t-1).
 -h(at(U,L),t) :- h(at(U,L),t-1), o(move(U,M),t-1), M != L.
 h(at(U,L),t) :- h(at(U,L),t-1), not -h(at(U,L),t).

@@ -1,4 +1,9 @@
-"""Instance facts for the baseline encoding (baseline.lp): raw coordinates, no precomputation."""
+"""Instance facts for the baseline encoding (baseline.lp): raw coordinates, no precomputation.
+
+Two variants: ``neighbour`` (the baseline to beat: a UAV chooses its move
+among its neighbours only) and ``naive`` (it chooses among every location and
+the move is filtered afterwards, the first version of the baseline).
+"""
 
 from __future__ import annotations
 
@@ -8,14 +13,19 @@ from uavdsl.compile import Program
 from uavdsl.compile.terms import name_term, point_term
 from uavdsl.model import Mission
 
-__all__ = ["BASELINE", "compile_baseline"]
+__all__ = ["BASELINE", "VARIANTS", "compile_baseline"]
+
+VARIANTS = ("neighbour", "naive")
 
 BASELINE = Path(__file__).with_name("baseline.lp")
 
 
-def compile_baseline(mission: Mission) -> Program:
+def compile_baseline(mission: Mission, variant: str = "neighbour") -> Program:
     """The mission as facts for ``baseline.lp`` (strategy aware), runnable by the same driver."""
+    if variant not in VARIANTS:
+        raise ValueError(f"unknown baseline variant {variant!r}")
     lines = [f"% baseline instance: mission {mission.name}", f"radio_range({mission.radio_range})."]
+    lines.append(f"moves({variant}).")
     lines.append(f"base({name_term(mission.base)}).")
     lines += [f"relay({name_term(r)})." for r in mission.relays]
     lines += [f"target({name_term(t)})." for t in mission.targets]
