@@ -382,6 +382,9 @@ def _fmt(x) -> str:
     return f"{x:.2f}" if isinstance(x, float) else str(x)
 
 
+BASELINE_MAX_LOCATIONS = 225
+"""The baselines ground a rule per pair of locations and step: beyond this, gigabytes."""
+
 ENCODINGS = ("ours", "neighbour", "naive")
 """Our encoding, the neighbour-restricted baseline (the one to beat), the naive baseline."""
 
@@ -506,7 +509,12 @@ def main(argv: list[str] | None = None) -> int:
         encodings.remove("naive")
     rows = []
     for label, mission, spec in instances:
-        results = {e: _in_subprocess(label, spec, e, args) for e in encodings}
+        results = {
+            e: _in_subprocess(label, spec, e, args)
+            if e == "ours" or len(mission.locations) <= BASELINE_MAX_LOCATIONS
+            else None
+            for e in encodings
+        }
         ours = results["ours"]
         for name in ("neighbour", "naive"):
             other = results.get(name)

@@ -9,8 +9,12 @@
 %
 % Two move generators (bench/baseline/encoding.py picks one with a fact):
 % "neighbour" (the baseline to beat) chooses a move only among the neighbours
-% of where the UAV is; "naive" chooses among every location and filters
-% afterwards, as the first version of this encoding did.
+% of locations the UAV can have reached by then (reach/3, from the facts);
+% "naive" chooses among every location, as the first version of this encoding
+% did. Both then filter the move against where the UAV is, pair by pair (the
+% formulation that propagates best: a linear one, "a move to L needs the UAV at
+% a neighbour of L", was measured 4x slower at 64 locations), which is
+% quadratic in the locations: the bench runs them up to 225 locations.
 
 #include <incmode>.
 

@@ -85,6 +85,16 @@ the previous allowance.
 WINDOW_CONFLICTS = 2000
 """Conflicts one neighbourhood (window) of the large-neighbourhood search may spend."""
 
+SEED_FIRST_ATOMS = 50_000
+"""Programs this large (symbolic atoms ground below the length bound) start from the greedy plan.
+
+On them a refutation can take long, so the greedy plan is assumed into the
+control before the proof search, and every refutation is followed by a turn
+of the neighbourhood search (the better plan is there at once). Smaller
+programs seed only when the proof search is stuck (measured: 4 UAVs / 225
+locations has ~59k atoms, 3 UAVs / 144 locations ~31k; docs/performance.md).
+"""
+
 TIE_BREAK_CONFLICTS = 20000
 """Conflicts the tie-break may spend once the objectives are proven (best effort)."""
 
@@ -385,9 +395,9 @@ class _Search:
         limit = self.budget.take(conflicts)
         if limit == 0:
             why = "budget" if self.budget.exhausted else "conflicts"
-            return _Outcome((), exhausted=False, unsat=False, stop=why)
+            return _Outcome((), exhausted=False, unsat=False, stop=why, conflicts=0)
         if self.deadline.check(phase):
-            return _Outcome((), exhausted=False, unsat=False, stop="time")
+            return _Outcome((), exhausted=False, unsat=False, stop="time", conflicts=0)
         conf = self.ctl.configuration.solve
         conf.solve_limit = "umax" if limit is None else str(limit)  # type: ignore[union-attr]
         conf.opt_mode = "opt" if not bound else "opt," + ",".join(map(str, bound))  # type: ignore[union-attr]
@@ -434,6 +444,7 @@ class _Search:
             exhausted=exhausted,
             unsat=exhausted and not found,
             stop=stop,
+            conflicts=int(used),
         )
 
     def take(self, outcome: _Outcome, horizon: int, *, tie: bool = False) -> bool:
@@ -479,6 +490,8 @@ class _Outcome:
     unsat: bool
     stop: str | None
     """Why the call stopped early: ``conflicts`` (its own allowance), ``budget``, ``time``."""
+    conflicts: int = 0
+    """Conflicts the call spent."""
 
 
 def solve_program(
@@ -548,6 +561,10 @@ def _length_first(
     for t in range(bound):
         run.report(t, "unsat")
     guide_length = _guide_length(guide, program, bound)
+    large = len(run.ctl.symbolic_atoms) >= SEED_FIRST_ATOMS
+    if large and guide is not None and guide_length is not None:
+        _seed(run, guide, guide_length)
+        guide_length = None
     allowance = PROBE_CONFLICTS
     t = bound
     while t <= program.horizon:
@@ -567,6 +584,8 @@ def _length_first(
             run.lower = t + 1
             run.report(t, "unsat")
             t += 1
+            if large and run.best.symbols and _best_length(run) != run.lower:
+                _improve(run, max(outcome.conflicts, WINDOW_CONFLICTS))
             continue
         if outcome.exhausted:
             # Either the last model is the optimum at t, or (bounded by the best
@@ -586,7 +605,7 @@ def _length_first(
         if not run.best.symbols and guide_length is not None:
             _seed(run, guide, guide_length)
             guide_length = None
-        if run.best.symbols and _best_length(run) is not None and _best_length(run) > t:
+        if run.best.symbols:
             _improve(run, allowance)
         elif not run.best.symbols:
             run.report(t, "probed")
@@ -678,7 +697,7 @@ def _improve(run: _Search, allowance: int) -> None:
             return  # nothing can beat cost 0
         run.goal("within", horizon)
         improved = False
-        for free in _windows(sorted(run.best.paths), length, run.improvements):
+        for free in _windows(_busiest_first(run.best.paths), length, run.improvements):
             fixed = _fix(run, run.best.paths, length, free)
             outcome = run.solve(
                 "improve", conflicts=WINDOW_CONFLICTS, bound=target, assumptions=fixed
@@ -694,11 +713,22 @@ def _improve(run: _Search, allowance: int) -> None:
             return  # a local optimum for these windows: back to the proof search
 
 
+def _busiest_first(paths: Mapping[str, Sequence[Point]]) -> list[str]:
+    """The UAVs, the one that moves last first (freeing it is what can shorten the plan)."""
+
+    def last_move(uav: str) -> int:
+        path = paths[uav]
+        return max((s for s in range(1, len(path)) if path[s] != path[s - 1]), default=0)
+
+    return sorted(paths, key=lambda u: (-last_move(u), u))
+
+
 def _windows(uavs: Sequence[str], length: int, salt: int) -> Iterator[Callable[[str, int], bool]]:
     """The neighbourhoods, in a fixed order: which (UAV, step) a window leaves free."""
     n = len(uavs)
     slice_len = max(3, length // 3)
-    starts = list(range(1, max(length - slice_len + 2, 2), max(slice_len // 2, 1)))
+    # Time slices from the end of the plan backwards (the end decides the length).
+    starts = list(range(1, max(length - slice_len + 2, 2), max(slice_len // 2, 1)))[::-1]
     windows: list[Callable[[str, int], bool]] = []
     for i in range(n):
         windows.append(lambda u, s, i=i: u == uavs[i])
