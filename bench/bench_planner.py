@@ -213,6 +213,7 @@ def run(
     profile: bool = False,
     options=(),
     guided: bool = True,
+    report_until: float | None = None,
 ) -> dict:
     """Solve one encoding of one instance within ``cap`` seconds; check the plan found.
 
@@ -277,7 +278,7 @@ def run(
         out["length"] = out["staleness"] = None
     for checkpoint in CHECKPOINTS:
         known = [x for x in timeline if x[0] <= checkpoint]
-        if checkpoint > cap or not known:
+        if checkpoint > (report_until or cap) + 1e-6 or not known:
             out[f"at_{checkpoint:g}s"] = None
             continue
         length, staleness = min((x[1], x[2]) for x in known)
@@ -423,6 +424,7 @@ def worker(request: dict) -> dict:
         request["cap"] - compile_time,
         guided=request["encoding"] == "ours" and request["guided"],
         options=request["options"],
+        report_until=request["cap"],
     )
     out["compile_time"] = round(compile_time, 3)
     out["cpu_time"] = round(time.process_time() - cpu0, 3)

@@ -68,6 +68,9 @@ unfinished(t) :- target(T), not delivered(T,t).
 
 #external query(t).
 :- query(t), target(T), not delivered(T,t).
+% The goal at t without "not before" (the driver's single solve, staleness first).
+#external within(t).
+:- within(t), target(T), not delivered(T,t).
 
 #minimize{ 1@P,T,t : pending(T,t), objective(staleness,P) }.
 #minimize{ 1@P,t : unfinished(t), objective(length,P) }.

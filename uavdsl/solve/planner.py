@@ -613,14 +613,57 @@ def _length_first(
     return ()
 
 
+def _shortest_first(run: _Search, guide: Mapping[str, Sequence[Point]] | None) -> bool:
+    """Staleness first, step one: the shortest plans, best staleness among them.
+
+    Horizons from the bound upwards until one is satisfiable (each within
+    :data:`PROBE_CONFLICTS` when a greedy plan exists); its optimum is the
+    global one when its staleness is 0 (nothing beats 0, and no shorter plan
+    exists). Returns True then. Otherwise its plan is the first bound of the
+    single solve at the horizon.
+    """
+    program = run.program
+    t = min(program.length_bound or 0, program.horizon + 1)
+    if not run.ground(max(t - 1, 0)):
+        return False
+    while t <= program.horizon:
+        if not run.ground(t):
+            return False
+        run.goal("query", t)
+        outcome = run.solve("search", conflicts=PROBE_CONFLICTS if guide is not None else None)
+        run.take(outcome, t)
+        if outcome.unsat:
+            run.lower = t + 1
+            run.report(t, "unsat")
+            t += 1
+            continue
+        if outcome.models:
+            run.lower = t
+            run.report(t, "model")
+        return outcome.exhausted and bool(run.best.symbols) and run.best.cost[0] == 0
+    return False
+
+
 def _solve_once(run: _Search, guide: Mapping[str, Sequence[Point]] | None) -> tuple[str, ...]:
-    """Staleness first: ground to the horizon, solve once at ``within(H)`` (anytime turns)."""
+    """Staleness first: the shortest plans, then ground to the horizon and solve once there.
+
+    Measured (docs/performance.md): solving every horizon in turn loses to one
+    solve at ``within(H)`` when the optimum has staleness above 0 (paper
+    mission 1.4x, 2u/3t/64l 1.5x), and wins by far when the shortest plans
+    reach staleness 0 (3u/4t/100l 3.3x: nothing after the first satisfiable
+    horizon is needed). So the first satisfiable horizon is solved first
+    (:func:`_shortest_first`), and only if its staleness is not 0 the rest in
+    one solve, bounded by its plan.
+    """
     program = run.program
     horizon = program.horizon
+    if _shortest_first(run, guide):
+        run.report(run.best.horizon, "optimum")
+        return tuple(program.objectives)
     if not run.ground(horizon):
         return ()
     run.goal("within", horizon)
-    if guide is not None:
+    if guide is not None and not run.best.symbols:
         # Everything is ground already: the greedy plan is the first plan, and
         # its cost the first bound of the search.
         length = max((len(p) for p in guide.values()), default=0) - 1
