@@ -535,8 +535,8 @@ def main(argv: list[str] | None = None) -> int:
         _print_row(row)
         sys.stdout.flush()
 
-    if args.only or args.clingo or args.no_guide:
-        return 0
+    if (args.only or args.clingo or args.no_guide) and args.output == RESULTS:
+        return 0  # partial runs never overwrite the committed results
     args.output.parent.mkdir(parents=True, exist_ok=True)
     doc = {
         "cap_seconds": args.cap,
