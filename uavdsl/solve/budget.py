@@ -22,8 +22,10 @@ DEFAULT_BUDGET = 4_000_000
 """Conflicts one planning run may spend by default (measured: docs/performance.md).
 
 Every bundled mission and every benchmark instance proven optimal within 60 s
-needs far fewer (the largest, 4 UAVs / 8 targets / 225 locations, about 3% of
-it); a mission too hard to prove stops here with its best plan, reproducibly.
+needs far fewer (bench/results/planner.json: 3u/6t/144l 12k conflicts in all,
+3u/4t/324l 4.6k, the paper mission 3.2k); a mission too hard to prove stops
+here with its best plan, reproducibly (on this machine 4M conflicts are
+minutes of search on the largest instances).
 """
 
 
