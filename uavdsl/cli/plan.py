@@ -184,7 +184,9 @@ def plan_command(
     progress: Annotated[
         bool | None,
         typer.Option(
-            "--progress/--no-progress", help="Report each horizon on stderr (default: on a tty)."
+            "--progress/--no-progress",
+            help="Report each horizon and better plan on stderr (default: on a tty;"
+            " otherwise one line per 10 s of a long solve).",
         ),
     ] = None,
 ) -> None:
