@@ -71,6 +71,9 @@ __all__ = [
 _GROUND_CHUNK = 4
 """Horizons ground per call when several are (the deadline is checked in between)."""
 
+_SLOW_GROUND = 0.2
+"""Seconds of one ground call past which the driver grounds one horizon per call."""
+
 SOLVER_OPTIONS = ("--opt-mode=opt", "--parallel-mode=1", "--seed=1", "--warn=none")
 """The fixed clingo configuration: same input, same plan."""
 
@@ -343,6 +346,7 @@ class _Search:
         self.ground_time = self.solve_time = 0.0
         self.calls = 0
         self.ground_to = -1
+        self.chunk = _GROUND_CHUNK
         self.on: clingo.Symbol | None = None
         self.lower = program.length_bound or 0
         self.improvements = 0
@@ -362,9 +366,15 @@ class _Search:
             while self.ground_to < horizon:
                 if self.deadline.check("ground"):
                     return False
-                last = min(self.ground_to + _GROUND_CHUNK, horizon)
+                last = min(self.ground_to + self.chunk, horizon)
                 parts = [p for t in range(self.ground_to + 1, last + 1) for p in _step_parts(t)]
+                c0 = time.perf_counter()
                 self.ctl.ground(parts)
+                if time.perf_counter() - c0 > _SLOW_GROUND:
+                    # One ground call cannot be interrupted: on large programs,
+                    # one horizon per call, so the deadline is checked often.
+                    # (Only the granularity changes, never what is ground.)
+                    self.chunk = 1
                 self.ground_to = last
             return True
         finally:
