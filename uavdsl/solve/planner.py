@@ -85,8 +85,13 @@ depend on the machine's speed. Each later turn of the proof search gets twice
 the previous allowance.
 """
 
-WINDOW_CONFLICTS = 2000
-"""Conflicts one neighbourhood (window) of the large-neighbourhood search may spend."""
+WINDOW_CONFLICTS = 500
+"""Conflicts one neighbourhood (window) of the large-neighbourhood search may spend.
+
+Measured on 3u/4t/400l and 625l (60 s, loaded machine): 2000 gave one
+improvement (47 -> 45) in 60 s on 400 locations and none on 625; 500 gave
+47 -> 44 -> 42 and 41 -> 39; 200 none (most windows stop before a model).
+"""
 
 SEED_FIRST_ATOMS = 50_000
 """Programs this large (symbolic atoms ground below the length bound) start from the greedy plan.
