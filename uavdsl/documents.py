@@ -35,8 +35,6 @@ import sys
 from collections.abc import Iterator, Mapping
 from typing import Any
 
-import yaml
-
 from uavdsl import limits
 
 __all__ = [
@@ -204,34 +202,36 @@ def _locate_too_deep(text: str) -> None:
             depth -= 1
 
 
-_YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-"""libyaml's safe loader when PyYAML has it (several times faster), else PyYAML's own."""
-_OPEN = (yaml.MappingStartEvent, yaml.SequenceStartEvent)
-_CLOSE = (yaml.MappingEndEvent, yaml.SequenceEndEvent)
-
-
 def parse_yaml(text: str) -> Any:
     """One YAML document with the safe loader, bounded in depth, without aliases.
 
     The event stream is checked first (the parser is iterative, so a deep
     document costs no recursion), then the document is built from the text.
+    PyYAML is imported here, not with the module: the mission loader uses this
+    module too, and ``uavdsl validate`` never reads YAML.
     """
+    import yaml
+
+    # libyaml's safe loader when PyYAML has it (several times faster), else PyYAML's own.
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    opening = (yaml.MappingStartEvent, yaml.SequenceStartEvent)
+    closing = (yaml.MappingEndEvent, yaml.SequenceEndEvent)
     if len(text.encode("utf-8")) > limits.MAX_YAML_BYTES:
         raise DocumentError(
             f"a YAML document is at most {limits.MAX_YAML_BYTES} bytes (write JSON for more)"
         )
     try:
         depth = 0
-        for event in yaml.parse(text, Loader=_YAML_LOADER):
-            if isinstance(event, _OPEN):
+        for event in yaml.parse(text, Loader=loader):
+            if isinstance(event, opening):
                 depth += 1
                 if depth > limits.MAX_DOCUMENT_DEPTH:
                     raise _located(_too_deep(), event.start_mark)
-            elif isinstance(event, _CLOSE):
+            elif isinstance(event, closing):
                 depth -= 1
             elif isinstance(event, yaml.AliasEvent):
                 raise _located("YAML aliases (*name) are not allowed here", event.start_mark)
-        return yaml.load(text, Loader=_YAML_LOADER)  # noqa: S506 - a safe loader
+        return yaml.load(text, Loader=loader)  # noqa: S506 - a safe loader
     except DocumentError:
         raise
     except yaml.YAMLError as exc:

@@ -26,7 +26,7 @@ in ``docs/plan-format.md``::
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -158,6 +158,10 @@ class Plan:
     metrics: Metrics
     objectives: tuple[str, ...] = ("length", "staleness")
     extra: Mapping[str, Any] = field(default_factory=dict, compare=False)
+    proven: tuple[str, ...] | None = None
+    """The objectives proven optimal (a prefix of ``objectives``; ``None``: not said)."""
+    reproducible: bool = True
+    """False when a wall-clock limit stopped the planner (spec section 11)."""
     """Free-form information (solver statistics, time spent) carried into the document."""
 
     @property
@@ -185,6 +189,8 @@ class Plan:
             "strategy": self.strategy,
             "optimal": self.optimal,
             "objectives": list(self.objectives),
+            **({} if self.proven is None else {"proven": list(self.proven)}),
+            **({} if self.reproducible else {"reproducible": False}),
             "steps": self.steps,
             "metrics": self.metrics.to_dict(),
             "uavs": uavs,
@@ -239,10 +245,25 @@ class Plan:
             metrics=Metrics.from_dict(data.get("metrics") or {}),
             objectives=tuple(objectives),
             extra=d.need_mapping(data.get("extra") or {}, "extra", 64),
+            proven=_proven(data.get("proven"), objectives),
+            reproducible=d.need_bool(data.get("reproducible", True), "reproducible"),
         )
         if "steps" in data:  # derived from the paths: only its type is checked
             d.need_int(data["steps"], "steps", 0, limits.MAX_HORIZON)
         return plan
+
+
+def _proven(value: Any, objectives: Sequence[str]) -> tuple[str, ...] | None:
+    """The objectives proven optimal: absent (not said), or a prefix of ``objectives``."""
+    if value is None:
+        return None
+    proven = documents.need_list(value, "proven", len(OBJECTIVES))
+    if list(proven) != list(objectives[: len(proven)]):
+        raise PlanFormatError(
+            f"proven: {', '.join(map(documents.quoted, proven)) or 'nothing'} is not a "
+            f"prefix of the objectives {', '.join(objectives)}"
+        )
+    return tuple(proven)
 
 
 def _path(uav: str, entry: Any) -> tuple[Point, ...]:

@@ -101,10 +101,10 @@ def test_a_mission_without_origin_says_which_statement_to_add(files: Path) -> No
 def test_the_export_never_writes_over_an_input(files: Path) -> None:
     before = (files / "rendezvous.mission").read_bytes()
     result = export("--plan", "plan.json", "--format", "geojson", "-o", "rendezvous.mission")
-    assert result.exit_code == 2 and "E922" in result.stderr
+    assert result.exit_code == 2 and "E907" in result.stderr
     assert (files / "rendezvous.mission").read_bytes() == before
     result = export("--plan", "plan.json", "--format", "geojson", "-o", "./plan.json")
-    assert result.exit_code == 2 and "E922" in result.stderr
+    assert result.exit_code == 2 and "E907" in result.stderr
 
 
 def test_per_uav_formats_need_a_directory(files: Path) -> None:

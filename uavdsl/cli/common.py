@@ -29,14 +29,17 @@ import os
 import tempfile
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 import typer
 
+# Re-exported: every command reaches them through this module.
+from uavdsl.cli.streams import EXIT_CANNOT_RUN, OutputClosed, guarded  # noqa: E402
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.model import Mission
-from uavdsl.plan import Plan, read_plan
-from uavdsl.render.codes import BAD_OUTPUT
+
+if TYPE_CHECKING:  # the plan reader (yaml) and render's codes load only when used
+    from uavdsl.plan import Plan
 
 __all__ = [
     "EXIT_CANNOT_RUN",
@@ -50,10 +53,6 @@ __all__ = [
     "OutputClosed",
     "guarded",
 ]
-
-
-EXIT_CANNOT_RUN = 2
-"""Exit code of every command that cannot run (bad mission file, unreadable input or output)."""
 
 
 class CannotRun(Exception):
@@ -88,6 +87,8 @@ def load_plan(path: Path, mission: Mission | None = None) -> Plan:
     the same structural check as ``uavdsl check``), as ``simulate --plan`` needs.
     """
     try:
+        from uavdsl.plan import read_plan
+
         plan = read_plan(path)
     except MissionError as exc:
         raise CannotRun(render_diagnostics(exc.diagnostics, exc.sources)) from None
@@ -109,6 +110,8 @@ def exit_cannot_run(exc: CannotRun | str) -> NoReturn:
 
 
 def _refuse(path: str, message: str) -> CannotRun:
+    from uavdsl.render.codes import BAD_OUTPUT
+
     return CannotRun(render_diagnostics([Diagnostic(BAD_OUTPUT, message, Span.point(path))]))
 
 
@@ -192,41 +195,3 @@ def _mode_for(name: str) -> int:
         umask = os.umask(0)
         os.umask(umask)
         return 0o666 & ~umask
-
-
-class OutputClosed(Exception):
-    """Standard output cannot be written (a closed pipe, a full disk): not a bug in uavdsl.
-
-    Deliberately not an ``OSError``, so that neither Click's quiet exit on a
-    broken pipe nor a command's handling of its own file errors takes it for
-    something else; :func:`uavdsl.cli.app.main` turns it into one line and exit 2.
-    """
-
-    def __init__(self, error: OSError) -> None:
-        super().__init__((error.strerror or str(error)).lower())
-
-
-class guarded:  # noqa: N801 - used like a function: sys.stdout = guarded(sys.stdout)
-    """A stream whose write and flush raise :class:`OutputClosed` instead of ``OSError``."""
-
-    def __init__(self, stream: object) -> None:
-        self._stream = stream
-
-    def write(self, data):  # type: ignore[no-untyped-def]
-        try:
-            return self._stream.write(data)  # type: ignore[attr-defined]
-        except OSError as exc:
-            raise OutputClosed(exc) from None
-
-    def flush(self) -> None:
-        try:
-            self._stream.flush()  # type: ignore[attr-defined]
-        except OSError as exc:
-            raise OutputClosed(exc) from None
-
-    @property
-    def buffer(self) -> guarded:
-        return guarded(self._stream.buffer)  # type: ignore[attr-defined]
-
-    def __getattr__(self, name: str):  # type: ignore[no-untyped-def]
-        return getattr(self._stream, name)

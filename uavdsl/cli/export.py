@@ -17,21 +17,20 @@ renamed into place) and never over an input file.
 
 from __future__ import annotations
 
-import contextlib
 import enum
 import os
 import sys
-import tempfile
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+from uavdsl.cli import options
 from uavdsl.cli.app import app
-from uavdsl.cli.common import CannotRun, exit_cannot_run, render_diagnostics
+from uavdsl.cli.common import CannotRun, exit_cannot_run, render_diagnostics, write_output
 from uavdsl.diagnostics import Diagnostic, Span
 
-__all__ = ["export_command", "ExportFormat", "EndAction", "Firmware", "write_atomically"]
+__all__ = ["export_command", "ExportFormat", "EndAction", "Firmware"]
 
 EXIT_NO_PLAN = 1
 
@@ -61,40 +60,6 @@ def _problem(
     code: str, message: str, span: Span, help: str | None = None, sources=None
 ) -> CannotRun:
     return CannotRun(render_diagnostics([Diagnostic(code, message, span, help=help)], sources))
-
-
-def write_atomically(path: Path, text: str, inputs: frozenset[str]) -> None:
-    """Write ``text`` to ``path`` through a temporary file renamed into place.
-
-    Refuses (``CannotRun``, E922) a path that is one of ``inputs`` (real paths).
-    A local helper: the shared one of ``uavdsl.cli.common`` is to replace it.
-    """
-    from uavdsl.export.codes import BAD_EXPORT_OUTPUT
-
-    if os.path.realpath(path) in inputs:
-        raise _problem(
-            BAD_EXPORT_OUTPUT,
-            "refusing to write the export over an input file",
-            Span.point(str(path)),
-            help="choose another output path",
-        )
-    temporary: str | None = None
-    try:
-        with tempfile.NamedTemporaryFile(
-            "w", encoding="utf-8", dir=path.parent, prefix=f".{path.name}.", delete=False
-        ) as handle:
-            temporary = handle.name
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(temporary, path)
-    except OSError as exc:
-        if temporary is not None:
-            with contextlib.suppress(OSError):
-                os.unlink(temporary)
-        raise _problem(
-            BAD_EXPORT_OUTPUT, f"cannot write: {exc.strerror or exc}", Span.point(str(path))
-        ) from None
 
 
 def _load(mission_file: Path):
@@ -199,7 +164,12 @@ def export_command(
     ] = Firmware.px4,
     time_limit: Annotated[
         float | None,
-        typer.Option("--time-limit", metavar="S", min=0.0, help="Seconds for the planner."),
+        typer.Option(
+            "--time-limit",
+            metavar="S",
+            callback=options.time_limit,
+            help="Seconds for the whole command, from its start: then the best plan so far.",
+        ),
     ] = None,
 ) -> None:
     """Export a plan for autopilots: QGroundControl .plan, QGC WPL 110, or GeoJSON.
@@ -255,7 +225,7 @@ def _export(mission, plan, fmt, output, end, separation, firmware, inputs):
             sys.stdout.write(text)
             sys.stdout.flush()
             return flights, ["<stdout>"]
-        write_atomically(Path(output), text, frozen)
+        write_output(output, text, inputs=frozen, extensions=(".geojson", ".json"))
         return flights, [output]
     directory = Path(output)
     if output == "-" or (directory.exists() and not directory.is_dir()):
@@ -284,6 +254,6 @@ def _export(mission, plan, fmt, output, end, separation, firmware, inputs):
     written = []
     for uav, text in texts.items():
         path = directory / f"{uav}{SUFFIX[fmt]}"
-        write_atomically(path, text, frozen)
+        write_output(path, text, inputs=frozen)
         written.append(str(path))
     return flights, written

@@ -18,13 +18,14 @@ import typer
 
 from uavdsl import limits
 from uavdsl.cli.common import EXIT_CANNOT_RUN
-from uavdsl.render.codes import BAD_OPTION
 
 __all__ = ["seed", "time_limit", "step"]
 
 
 def _bad(param: typer.CallbackParam, value: object, rule: str) -> NoReturn:
     name = param.opts[0] if param.opts else str(param.name)
+    from uavdsl.render.codes import BAD_OPTION  # render imports much: only on an error
+
     typer.echo(f"uavdsl: error: {BAD_OPTION} {name} {rule}, got {value!r:.40}", err=True)
     raise typer.Exit(EXIT_CANNOT_RUN)
 

@@ -229,13 +229,15 @@ def simulate_command(
         ),
     ] = None,
     time_limit: Annotated[
-        float,
+        float | None,
         typer.Option(
             "--time-limit",
             callback=options.time_limit,
-            help="Seconds allowed to each reasoning call.",
+            help="Safety net: seconds allowed to each reasoning call (default "
+            f"{DEFAULT_TIME_LIMIT:g}; the conflict budget bounds them first), and to the "
+            "first plan when given. A call it stops marks the run not reproducible.",
         ),
-    ] = DEFAULT_TIME_LIMIT,
+    ] = None,
     verbose: Annotated[
         bool,
         typer.Option(
@@ -270,14 +272,17 @@ def simulate_command(
             from uavdsl.solve.planner import NoPlan, plan_mission
 
             try:
-                plan = plan_mission(mission, (strategy or Strategy.AWARE).value).plan
+                # The first plan is one reasoning call too: the same limit bounds it.
+                strategy_name = (strategy or Strategy.AWARE).value
+                plan = plan_mission(mission, strategy_name, time_limit=time_limit).plan
             except NoPlan as exc:
                 raise CannotRun(f"{mission_file}: no initial plan: {exc.message}") from None
         from uavdsl.runtime.network import network_for
 
         radio = network_for(mission, seed, None if network is None else network.value)
+        agent_limit = DEFAULT_TIME_LIMIT if time_limit is None else time_limit
         report = simulate(
-            mission, plan, replan=not no_replan, seed=seed, time_limit=time_limit, network=radio
+            mission, plan, replan=not no_replan, seed=seed, time_limit=agent_limit, network=radio
         )
     except CannotRun as exc:
         exit_cannot_run(exc)

@@ -27,15 +27,15 @@ RULES: tuple[Rule, ...] = (
     Rule(
         BAD_EXPORT_OUTPUT,
         "bad-export-output",
-        "The export's output cannot be written: it would replace an input, or is not writable.",
-        bad="uavdsl export m.mission --format geojson -o m.mission",
-        good="uavdsl export m.mission --format geojson -o m.geojson",
-        explanation="`uavdsl export` never writes over the mission file, a file it "
-        "includes or the `--plan` file, and writes every file atomically (a temporary "
-        "file in the same directory, renamed into place), so an interrupted export "
-        "leaves no half-written plan. With `--format qgc` or `wpl` the output is a "
-        "directory (created if missing) holding one file per UAV; with `geojson` it is "
-        "one file, or `-` for standard output. Also used for `--plan` given together "
+        "The export's output is not of the right kind: a file where a directory is needed, "
+        "or a directory that cannot be created.",
+        bad="uavdsl export m.mission --format qgc -o m.geojson",
+        good="uavdsl export m.mission --format qgc -o out/",
+        explanation="With `--format qgc` or `wpl` the output is a directory (created if "
+        "missing) holding one file per UAV; with `geojson` it is one file, or `-` for "
+        "standard output. Like every command that writes, the export never writes over "
+        "an input (the mission, a file it includes, the `--plan` file) and writes every "
+        "file atomically: that refusal is E907. Also used for `--plan` given together "
         "with `--strategy`.",
     ),
 )
