@@ -11,7 +11,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "uavdsl"
 
 # Each stage may import itself, the shared contracts and the stages before it.
 SHARED = {"uavdsl", "uavdsl.diagnostics", "uavdsl.limits", "uavdsl.model", "uavdsl.plan"}
-ORDER = ["grammar", "checks", "compile", "world", "solve", "runtime", "render", "cli"]
+ORDER = ["grammar", "checks", "compile", "world", "solve", "runtime", "render", "evaluate", "cli"]
 # `python -m uavdsl` is the command line's other door, so it belongs to the CLI layer.
 ENTRY_POINT = PACKAGE / "__main__.py"
 

@@ -46,6 +46,7 @@ COMMAND_MODULES = (
     "uavdsl.cli.check",  # check
     "uavdsl.cli.simulate",  # simulate
     "uavdsl.cli.render",  # render
+    "uavdsl.cli.evaluate",  # generate, evaluate, report
 )
 for _module in COMMAND_MODULES:
     importlib.import_module(_module)

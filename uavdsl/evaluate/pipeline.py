@@ -1,0 +1,154 @@
+"""The only module of the evaluation that calls the front end, the planner and the simulator.
+
+Everything else in :mod:`uavdsl.evaluate` sees plain data (:class:`PlanOutcome`,
+:class:`Flight`), so a change in the planner's or the simulator's API is
+adapted here and nowhere else.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+from uavdsl.model import Mission
+from uavdsl.plan import Plan
+
+__all__ = [
+    "NETWORK_SETTINGS",
+    "UnsupportedNetwork",
+    "PlanOutcome",
+    "Flight",
+    "check_text",
+    "plan",
+    "fly",
+    "resolve_network",
+]
+
+NETWORK_SETTINGS = ("ideal", "unreliable", "file")
+"""``--network``: the ideal network, the unreliable one, or whatever the mission file says."""
+
+
+class UnsupportedNetwork(ValueError):
+    """The requested network cannot be simulated by this build of uavdsl."""
+
+
+@dataclass(frozen=True)
+class PlanOutcome:
+    """The mission plan of one strategy, or why there is none."""
+
+    plan: Plan | None
+    optimal: bool
+    timed_out: bool
+    seconds: float
+    reason: str | None = None
+
+
+@dataclass(frozen=True)
+class Flight:
+    """What one simulation run measured (the real world's metrics and the agents' work)."""
+
+    length: int | None
+    staleness: int | None
+    explanations: int
+    replans: int
+    timeouts: int
+    reproducible: bool
+    seconds: float
+
+
+def check_text(text: str, label: str) -> Mission:
+    """The checked mission in ``text``; raises :class:`~uavdsl.diagnostics.MissionError`."""
+    from uavdsl.checks.resolve import check
+    from uavdsl.diagnostics import MissionError
+    from uavdsl.grammar.loader import load_text
+
+    loaded = load_text(text, label)
+    result = check(loaded)
+    if result.mission is None:
+        raise MissionError(result.errors, loaded.sources)
+    return result.mission
+
+
+def _mission_network(mission: Mission) -> str:
+    """What the mission file asks for: ``unreliable`` once it has network statements."""
+    settings = getattr(mission, "network", None)
+    return "unreliable" if settings else "ideal"
+
+
+def resolve_network(mission: Mission, setting: str) -> str:
+    """The network a run uses: ``ideal`` or ``unreliable`` (``file`` asks the mission)."""
+    return _mission_network(mission) if setting == "file" else setting
+
+
+def plan(mission: Mission, strategy: str, time_limit: float | None) -> PlanOutcome:
+    """Plan ``mission`` under ``strategy`` (never raises for a mission without a plan)."""
+    from uavdsl.solve.planner import NoPlan, plan_mission
+
+    start = time.perf_counter()
+    try:
+        result = plan_mission(mission, strategy, time_limit=time_limit)
+    except NoPlan as exc:
+        return PlanOutcome(
+            plan=None,
+            optimal=False,
+            timed_out=exc.timed_out,
+            seconds=time.perf_counter() - start,
+            reason=exc.message,
+        )
+    return PlanOutcome(
+        plan=result.plan,
+        optimal=result.optimal,
+        timed_out=result.stats.timed_out,
+        seconds=time.perf_counter() - start,
+    )
+
+
+def _network(mission: Mission, network: str, seed: int):
+    from uavdsl.runtime.network import IdealNetwork
+
+    if network == "ideal":
+        return IdealNetwork(mission, seed)
+    raise UnsupportedNetwork(
+        "this build of uavdsl simulates only the ideal network (no unreliable network layer)"
+    )
+
+
+def fly(
+    mission: Mission,
+    mission_plan: Plan,
+    *,
+    replan: bool,
+    seed: int,
+    network: str,
+    reasoning_limit: float | None = None,
+) -> Flight:
+    """Simulate ``mission_plan`` in the real world of ``mission`` with one agent per UAV."""
+    from uavdsl.runtime.simulation import DEFAULT_TIME_LIMIT, simulate
+
+    start = time.perf_counter()
+    report = simulate(
+        mission,
+        mission_plan,
+        replan=replan,
+        seed=seed,
+        time_limit=DEFAULT_TIME_LIMIT if reasoning_limit is None else reasoning_limit,
+        network=_network(mission, network, seed),
+    )
+    seconds = time.perf_counter() - start
+    agents = report.agents.values()
+    timeouts = sum(
+        1 for a in agents for c in a.calls if getattr(c, "status", "").startswith("timeout")
+    )
+    # Spec section 11: a run in which a wall-clock limit triggered is not reproducible.
+    reproducible = getattr(report, "reproducible", None)
+    if reproducible is None:
+        reproducible = timeouts == 0
+    return Flight(
+        length=report.metrics.length,
+        staleness=report.metrics.staleness,
+        explanations=sum(len(a.explanations) for a in agents),
+        replans=sum(a.replans for a in agents),
+        timeouts=timeouts,
+        reproducible=bool(reproducible),
+        seconds=seconds,
+    )
