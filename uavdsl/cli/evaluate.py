@@ -11,8 +11,11 @@ Heavy imports (the planner, Dask, matplotlib) happen inside the commands.
 
 from __future__ import annotations
 
+import contextlib
 import re
+import signal
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Annotated, Any
 
@@ -148,6 +151,24 @@ def _progress(total: int) -> Any:
     )
 
 
+@contextlib.contextmanager
+def _sigterm_stops() -> Iterator[None]:
+    """SIGTERM (a batch system, ``kill``) stops the evaluation like Ctrl-C: rows are kept."""
+
+    def stop(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt
+
+    try:
+        previous = signal.signal(signal.SIGTERM, stop)
+    except ValueError:  # not the main thread (an embedding program): leave it alone
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 def _write(path: Path, rows: list[dict[str, Any]], timing: bool) -> None:
     from uavdsl.evaluate.tables import TableError, write_rows
 
@@ -270,7 +291,7 @@ def evaluate_command(
     progress = _progress(todo)
     failures = 0
     try:
-        with progress:
+        with _sigterm_stops(), progress:
             bar = progress.add_task("runs", total=todo, failures=0)
 
             def on_row(row: dict[str, Any]) -> None:

@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import os
 from collections import deque
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
 from uavdsl.evaluate.runs import RunSpec, failed_row, run_task
 
-__all__ = ["EngineError", "default_workers", "run_local", "run_dask"]
+__all__ = ["EngineError", "default_workers", "run_inline", "run_local", "run_dask"]
 
 Task = tuple[int, RunSpec]
 Result = tuple[int, dict[str, Any]]
@@ -36,7 +36,13 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def _worker_main(conn: Any) -> None:
+def run_inline(tasks: Sequence[Task]) -> Iterator[Result]:
+    """Run ``tasks`` one after the other in this process (notebooks, debugging, tests)."""
+    for index, spec in tasks:
+        yield index, run_task(spec)
+
+
+def _worker_main(conn: Any, task_function: Callable[[RunSpec], dict[str, Any]]) -> None:
     """A local worker: run the tasks it receives until it receives ``None``."""
     import signal
 
@@ -50,7 +56,7 @@ def _worker_main(conn: Any) -> None:
         if task is None:
             return
         index, spec = task
-        conn.send((index, run_task(spec)))
+        conn.send((index, task_function(spec)))
 
 
 @dataclass
@@ -60,12 +66,17 @@ class _Slot:
     task: Task | None = None
 
 
-def run_local(tasks: Sequence[Task], workers: int) -> Iterator[Result]:
+def run_local(
+    tasks: Sequence[Task],
+    workers: int,
+    task_function: Callable[[RunSpec], dict[str, Any]] = run_task,
+) -> Iterator[Result]:
     """Run ``tasks`` in ``workers`` local processes; yields rows as runs finish.
 
     Processes are started with ``spawn`` (no state inherited from the parent,
     the same on every platform). A process that exits while running a task is
-    replaced, and that task's row says ``worker-died``.
+    replaced, and that task's row says ``worker-died``. ``task_function`` must be
+    importable by the workers (a module-level function); tests pass one that crashes.
     """
     import multiprocessing
     from multiprocessing.connection import wait
@@ -76,7 +87,7 @@ def run_local(tasks: Sequence[Task], workers: int) -> Iterator[Result]:
 
     def start() -> _Slot:
         parent, child = ctx.Pipe()
-        process = ctx.Process(target=_worker_main, args=(child,), daemon=True)
+        process = ctx.Process(target=_worker_main, args=(child, task_function), daemon=True)
         process.start()
         child.close()
         return _Slot(process, parent)
