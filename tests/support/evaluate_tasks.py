@@ -1,0 +1,18 @@
+"""Task functions for the evaluation engines' tests, importable by spawned worker processes."""
+
+from __future__ import annotations
+
+import os
+from typing import Any
+
+from uavdsl.evaluate.runs import RunSpec, run_task
+
+CRASH_SEED = 13
+"""A run with this seed kills the worker process that runs it."""
+
+
+def crash_on_seed(spec: RunSpec) -> dict[str, Any]:
+    """``run_task``, except that the run with :data:`CRASH_SEED` kills its worker."""
+    if spec.seed == CRASH_SEED:
+        os._exit(9)
+    return run_task(spec)
