@@ -1,0 +1,129 @@
+"""Benchmark of ``uavdsl evaluate``'s engines on one generated suite.
+
+Measures, in one run and on the same runs: runs per second with 1, 2 and all
+local worker processes (the speed-up over one worker; goal >= 1.8x with 2
+workers on a 2-core machine), and the overhead per run of the Dask path (a
+LocalCluster with one single-threaded worker process, already started and
+warmed with one run of another mission) against the same runs executed in
+this process, one after the other (goal < 50 ms per run). Process start-up is
+included in the local figures (a user pays it); the cluster's is not (a
+cluster is started once and serves many evaluations). Every measurement uses a fresh results
+store, so every run is computed. Prints a table and writes
+bench/results/evaluate.json, with the load average next to the figures: on a
+shared machine they are noisy.
+
+    python bench/bench_evaluate.py [--missions 6] [--seeds 2]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from uavdsl.evaluate import runs as run_module  # noqa: E402
+from uavdsl.evaluate.engines import default_workers, run_dask, run_inline, run_local  # noqa: E402
+from uavdsl.evaluate.evaluation import SuiteMission, build_runs, evaluate  # noqa: E402
+from uavdsl.evaluate.generate import FamilyParameters, generate_suite  # noqa: E402
+from uavdsl.evaluate.runs import without_timing  # noqa: E402
+from uavdsl.evaluate.store import ResultsStore  # noqa: E402
+
+FAMILY = FamilyParameters(size=(9, 9), uavs=(1, 2), targets=(1, 2), failures=(0, 1))
+
+
+def _runs(missions: int, seeds: int, seed: int = 7):
+    suite = [SuiteMission(m.filename, m.text) for m in generate_suite(FAMILY, seed, missions)]
+    return build_runs(
+        suite,
+        strategies=["aware", "optimistic", "unaware"],
+        seeds=list(range(seeds)),
+        replans=[True],
+        network="ideal",
+        time_limit=30.0,
+    )
+
+
+def _timed(runs, engine) -> tuple[float, list[dict]]:
+    with tempfile.TemporaryDirectory() as tmp:
+        store = ResultsStore(Path(tmp) / "runs.jsonl")
+        start = time.perf_counter()
+        outcome = evaluate(runs, engine, store)
+        elapsed = time.perf_counter() - start
+        store.close()
+    assert outcome.complete
+    return elapsed, [without_timing(r) for r in outcome.rows]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--missions", type=int, default=6)
+    parser.add_argument("--seeds", type=int, default=2)
+    args = parser.parse_args()
+    runs = _runs(args.missions, args.seeds)
+    cores = default_workers()
+    load_before = os.getloadavg()
+    results: dict[str, object] = {"runs": len(runs), "cores": cores}
+    warmup = _runs(1, 1, seed=99)[:1]  # another mission: no plan of the suite gets cached
+    _timed(warmup, run_inline)
+    run_module._PLANS.clear()
+    inline_seconds, reference = _timed(runs, run_inline)
+    results["inline_seconds"] = round(inline_seconds, 3)
+    local: dict[int, float] = {}
+    for workers in dict.fromkeys([1, 2, cores]):
+        seconds, rows = _timed(runs, lambda t, w=workers: run_local(t, w))
+        assert rows == reference, "rows differ between worker counts"
+        local[workers] = seconds
+    table = [("in this process", inline_seconds, local[1] / inline_seconds)]
+    table += [("local, 1 worker", local[1], 1.0)]
+    table += [(f"local, {w} workers", s, local[1] / s) for w, s in local.items() if w != 1]
+    results["local"] = {
+        str(w): {"seconds": round(s, 3), "runs_per_second": round(len(runs) / s, 3)}
+        for w, s in local.items()
+    }
+    results["speedup_2_workers"] = round(local[1] / local[2], 3) if 2 in local else None
+    try:
+        from distributed import Client, LocalCluster
+    except ImportError:
+        results["dask"] = "distributed is not installed (pip install 'uavdsl[eval]')"
+    else:
+        with (
+            LocalCluster(
+                n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None
+            ) as cluster,
+            Client(cluster) as client,
+        ):
+            _timed(warmup, lambda t: run_dask(t, client))  # the worker's imports
+            dask_seconds, rows = _timed(runs, lambda t: run_dask(t, client))
+        assert rows == reference, "rows differ between Dask and local processes"
+        overhead = (dask_seconds - inline_seconds) / len(runs)
+        table.append(("dask, 1 worker", dask_seconds, local[1] / dask_seconds))
+        results["dask"] = {
+            "seconds": round(dask_seconds, 3),
+            "overhead_ms_per_run": round(1000 * overhead, 1),
+        }
+    results["loadavg_before"] = [round(x, 2) for x in load_before]
+    results["loadavg_after"] = [round(x, 2) for x in os.getloadavg()]
+    print(f"{len(runs)} runs (plan + simulate, replanning agents), {cores} cores")
+    print(f"{'engine':<20} {'seconds':>8} {'runs/s':>8} {'speed-up':>9}")
+    for name, seconds, speedup in table:
+        print(f"{name:<20} {seconds:>8.2f} {len(runs) / seconds:>8.2f} {speedup:>8.2f}x")
+    if isinstance(results.get("dask"), dict):
+        print(
+            "Dask overhead per run against the same runs in this process: "
+            f"{results['dask']['overhead_ms_per_run']} ms"
+        )
+    print(f"load average before {results['loadavg_before']}, after {results['loadavg_after']}")
+    out = ROOT / "bench" / "results" / "evaluate.json"
+    out.write_text(json.dumps(results, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    print(f"wrote {out.relative_to(ROOT)}")
+
+
+if __name__ == "__main__":
+    main()
