@@ -163,3 +163,16 @@ def test_bad_options_are_refused(suite: Path, tmp_path: Path, args: list[str], m
     result = _evaluate(suite, tmp_path / "r.csv", *args)
     assert result.exit_code == 2
     assert message in result.output
+
+
+def test_the_docs_describe_every_column_in_order() -> None:
+    import re
+
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "evaluation.md").read_text("utf-8")
+    rows_section = doc.split("### Rows", 1)[1].split("###", 1)[0]
+    documented = [
+        name
+        for cell in re.findall(r"^\| (`[^|]+`) \|", rows_section, re.M)
+        for name in re.findall(r"`([a-z_]+)`", cell)
+    ]
+    assert documented == list(FIELDS)

@@ -155,3 +155,13 @@ def test_bad_parameters_are_refused_with_a_clear_message(
     assert result.exit_code == 2
     assert message in result.output
     assert not (tmp_path / "s").exists()
+
+
+def test_the_docs_list_every_generator_option_and_only_those() -> None:
+    from typer.main import get_command
+
+    doc = (Path(__file__).resolve().parents[2] / "docs" / "evaluation.md").read_text("utf-8")
+    documented = set(re.findall(r"^\| `(--[a-z]+)", doc, re.M))
+    command = get_command(app).commands["generate"]  # type: ignore[attr-defined]
+    options = {o for p in command.params for o in p.opts if o.startswith("--")} - {"--output"}
+    assert documented == options
