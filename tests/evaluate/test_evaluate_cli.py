@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import shutil
+import sys
 from pathlib import Path
 
 import pytest
@@ -176,3 +177,21 @@ def test_the_docs_describe_every_column_in_order() -> None:
         for name in re.findall(r"`([a-z_]+)`", cell)
     ]
     assert documented == list(FIELDS)
+
+
+def test_without_pyarrow_parquet_is_refused_with_the_extra_to_install(
+    suite: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setitem(sys.modules, "pyarrow", None)
+    result = _evaluate(suite, tmp_path / "results.parquet")
+    assert result.exit_code == 2
+    assert "Parquet needs pyarrow: pip install 'uavdsl[eval]'" in result.output
+
+
+def test_without_matplotlib_the_report_names_the_extra_to_install(
+    evaluated: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setitem(sys.modules, "matplotlib", None)
+    result = runner.invoke(app, ["report", str(evaluated), "-o", str(tmp_path / "r.html")])
+    assert result.exit_code == 2
+    assert "need matplotlib: pip install 'uavdsl[eval]'" in result.output

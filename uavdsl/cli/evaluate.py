@@ -353,10 +353,8 @@ def report_command(
         exit_cannot_run(str(exc))
     if not rows:
         exit_cannot_run(f"{results}: no rows to report")
-    try:
-        from uavdsl.evaluate.report import ReportError, write_report
-    except ImportError as exc:  # matplotlib missing
-        exit_cannot_run(f"the report needs matplotlib: pip install 'uavdsl[eval]' ({exc})")
+    from uavdsl.evaluate.report import ReportError, write_report
+
     try:
         written = write_report(rows, output, source=str(results))
     except ReportError as exc:

@@ -270,6 +270,12 @@ def render_report(
 def write_report(rows: Sequence[Mapping[str, Any]], output: Path, *, source: str) -> list[Path]:
     """Write the report (``.html`` or ``.md``) and its images; the paths written."""
     fmt = "html" if output.suffix.lower() == ".html" else "md"
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        raise ReportError(
+            "the report's plots need matplotlib: pip install 'uavdsl[eval]'"
+        ) from None
     page, files = render_report(rows, fmt, source=source, stem=output.stem)
     written = []
     try:
