@@ -17,6 +17,8 @@ def _row(mission: str, strategy: str, replan: bool, length: int | None, stalenes
         "length": length,
         "staleness": staleness,
         "success": length is not None,
+        "predicted_length": None,
+        "predicted_staleness": None,
     }
 
 
@@ -71,3 +73,16 @@ def test_the_printed_summary_states_the_counting_rule_and_names_both_baselines()
     assert COUNTING_RULE in text
     assert "unaware (hybrid)" in text and "unaware (blind)" in text
     assert "baseline" in text
+
+
+def test_the_plans_predictions_are_compared_once_per_mission() -> None:
+    rows = []
+    for i in range(5):
+        for seed in (0, 1):
+            for strategy, predicted in (("aware", (6, 1)), ("unaware", (10, 4))):
+                row = _row(f"m{i}", strategy, True, 9, 2, seed=seed)
+                row["predicted_length"], row["predicted_staleness"] = predicted
+                rows.append(row)
+    [(strategy, length, staleness)] = summarize(rows).plans
+    assert strategy == "aware" and length.pairs == 5
+    assert round(length.change, 6) == -0.4 and round(staleness.change, 6) == -0.75

@@ -28,6 +28,7 @@ from uavdsl.evaluate.summary import (
     Summary,
     arm_of,
     changes_table,
+    plans_table,
     summarize,
     summary_table,
 )
@@ -205,6 +206,11 @@ def render_report(
         parts.append(("table", summary_table(s)))
         parts.append(("p", "Change of the mean against the baselines (95% CI; n pairs):"))
         parts.append(("table", changes_table(s)))
+        if s.plans:
+            parts.append(
+                ("p", "What the plans predict (one pair per mission), against the unaware plan:")
+            )
+            parts.append(("table", plans_table(s)))
     parts.append(("h2", "Plots"))
     for name, caption, png in images:
         parts.append(("img", (name, caption, png)))

@@ -124,6 +124,9 @@ class ArmSummary:
 class Summary:
     arms: tuple[ArmSummary, ...]
     runs: int
+    plans: tuple[tuple[str, Change, Change], ...] = ()
+    """Per strategy: the change of its plans' predicted length and staleness against the
+    unaware plans' (what the planners promise, before the real world has a say)."""
     rule: str = COUNTING_RULE
 
 
@@ -151,7 +154,7 @@ def _change(
     by_mission: dict[str, list[tuple[float, float]]] = {}
     for key in sorted(arm_rows.keys() & base_rows.keys()):
         a, b = arm_rows[key], base_rows[key]
-        if a["success"] and b["success"]:
+        if a[metric] is not None and b[metric] is not None and a["status"] == b["status"] == "ok":
             by_mission.setdefault(key[0], []).append((a[metric], b[metric]))
     pairs = [p for ps in by_mission.values() for p in ps]
     estimate = _ratio(pairs)
@@ -213,7 +216,27 @@ def summarize(rows: Iterable[Mapping[str, Any]]) -> Summary:
                 changes=tuple(changes),
             )
         )
-    return Summary(arms=tuple(out), runs=len(rows))
+    return Summary(arms=tuple(out), runs=len(rows), plans=_plan_changes(rows))
+
+
+def _plan_changes(rows: Sequence[Mapping[str, Any]]) -> tuple[tuple[str, Change, Change], ...]:
+    """Predicted metrics of each strategy's plan against the unaware plan, one pair per mission."""
+    plans: dict[str, dict[tuple[str, int, str], Mapping[str, Any]]] = {}
+    for row in rows:
+        if row["status"] == "ok":
+            key = (row["mission"], 0, row["network"])
+            plans.setdefault(str(row["strategy"]), {}).setdefault(key, row)
+    if "unaware" not in plans:
+        return ()
+    return tuple(
+        (
+            strategy,
+            _change("unaware plan", "predicted_length", plans[strategy], plans["unaware"]),
+            _change("unaware plan", "predicted_staleness", plans[strategy], plans["unaware"]),
+        )
+        for strategy in sorted(plans, key=lambda s: Arm(s, True).sort_key())
+        if strategy != "unaware"
+    )
 
 
 def _num(value: float | None) -> str:
@@ -280,16 +303,26 @@ def format_table(table: Sequence[Sequence[str]]) -> str:
     return "\n".join(lines)
 
 
+def plans_table(summary: Summary) -> list[list[str]]:
+    """The plans' predicted metrics against the unaware plans' (header first)."""
+    table = [["plan", "predicted length vs unaware plan", "predicted staleness vs unaware plan"]]
+    table += [[s, length.text(), staleness.text()] for s, length, staleness in summary.plans]
+    return table
+
+
 def format_summary(summary: Summary) -> str:
     """The text printed by ``uavdsl evaluate`` after the runs."""
-    return "\n".join(
-        [
-            f"{summary.runs} runs",
-            format_table(summary_table(summary)),
+    lines = [
+        f"{summary.runs} runs",
+        format_table(summary_table(summary)),
+        "",
+        "change of the mean against the baselines, 95% CI, n = pairs where both succeeded:",
+        format_table(changes_table(summary)),
+    ]
+    if summary.plans:
+        lines += [
             "",
-            "change of the mean against the baselines, 95% CI, n = pairs where both succeeded:",
-            format_table(changes_table(summary)),
-            "",
-            summary.rule,
+            "what the plans predict (one pair per mission), against the unaware plan:",
+            format_table(plans_table(summary)),
         ]
-    )
+    return "\n".join([*lines, "", summary.rule])
