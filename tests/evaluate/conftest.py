@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
+from tests.support.evaluate_tasks import REASONING_LIMIT
 from uavdsl.cli.app import app
 from uavdsl.evaluate.engines import run_inline
 from uavdsl.evaluate.evaluation import build_runs, evaluate, load_suite
@@ -37,6 +38,7 @@ def runs(suite: Path) -> list[RunSpec]:
         replans=[True, False],
         network="ideal",
         time_limit=30.0,
+        reasoning_limit=REASONING_LIMIT,
     )
 
 

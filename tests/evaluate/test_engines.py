@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from tests.support.evaluate_tasks import CRASH_SEED, crash_on_seed
+from tests.support.evaluate_tasks import CRASH_SEED, LIMITS, crash_on_seed
 from uavdsl.cli.app import app
 from uavdsl.evaluate.engines import EngineError, run_dask, run_local
 from uavdsl.evaluate.evaluation import evaluate
@@ -69,6 +69,7 @@ def test_the_command_line_on_a_scheduler_writes_the_bytes_of_a_local_run(
 ) -> None:
     c, _ = cluster
     args = ["evaluate", str(suite), "--seeds", "0..0", "--strategies", "aware", "--no-timing"]
+    args += LIMITS
     local = runner.invoke(app, [*args, "-o", str(tmp_path / "local.csv"), "--workers", "1"])
     dask = runner.invoke(
         app, [*args, "-o", str(tmp_path / "dask.csv"), "--scheduler", c.scheduler_address]
@@ -88,7 +89,7 @@ def test_a_scheduler_that_does_not_answer_is_a_clear_error_that_keeps_the_finish
 ) -> None:
     pytest.importorskip("distributed")
     out = tmp_path / "results.csv"
-    base = ["evaluate", str(suite), "--strategies", "aware", "-o", str(out)]
+    base = ["evaluate", str(suite), "--strategies", "aware", "-o", str(out), *LIMITS]
     first = runner.invoke(app, [*base, "--seeds", "0..0", "--replan", "on", "--workers", "1"])
     assert first.exit_code == 0, first.output
     address = f"tcp://127.0.0.1:{_closed_port()}"
@@ -129,7 +130,7 @@ def test_resume_after_a_killed_evaluation_gives_the_rows_of_an_uninterrupted_one
     out = tmp_path / "results.csv"
     store = default_store_path(out)
     command = [sys.executable, "-m", "uavdsl", "evaluate", str(suite), "--seeds", "0..0"]
-    command += ["--workers", "1", "-o", str(out)]
+    command += ["--workers", "1", "-o", str(out), *LIMITS]
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     proc = subprocess.Popen(
         command, cwd=ROOT, env=env, start_new_session=True,

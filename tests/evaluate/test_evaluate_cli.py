@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
+from tests.support.evaluate_tasks import LIMITS
 from uavdsl.cli.app import app
 from uavdsl.evaluate.runs import FIELDS, TIMING_FIELDS, without_timing
 from uavdsl.evaluate.store import default_store_path
@@ -21,7 +22,19 @@ runner = CliRunner()
 
 def _evaluate(suite: Path, out: Path, *extra: str):
     return runner.invoke(
-        app, ["evaluate", str(suite), "--seeds", "0..0", "-o", str(out), "--workers", "1", *extra]
+        app,
+        [
+            "evaluate",
+            str(suite),
+            "--seeds",
+            "0..0",
+            "-o",
+            str(out),
+            "--workers",
+            "1",
+            *LIMITS,
+            *extra,
+        ],
     )
 
 

@@ -16,3 +16,9 @@ def crash_on_seed(spec: RunSpec) -> dict[str, Any]:
     if spec.seed == CRASH_SEED:
         os._exit(9)
     return run_task(spec)
+
+
+REASONING_LIMIT = 60.0
+"""Seconds per agent reasoning call: so generous that no wall-clock limit triggers even on a
+loaded machine, so every row is reproducible and engines can be compared row for row."""
+LIMITS = ["--reasoning-limit", str(REASONING_LIMIT)]

@@ -212,6 +212,14 @@ def evaluate_command(
     time_limit: Annotated[
         float, typer.Option("--time-limit", min=0.01, help="Seconds for each mission plan.")
     ] = 30.0,
+    reasoning_limit: Annotated[
+        float | None,
+        typer.Option(
+            "--reasoning-limit",
+            min=0.01,
+            help="Seconds for each agent reasoning call (default: the simulator's).",
+        ),
+    ] = None,
     store: Annotated[
         Path | None,
         typer.Option(
@@ -269,6 +277,7 @@ def evaluate_command(
         replans=replans,
         network=network,
         time_limit=time_limit,
+        reasoning_limit=reasoning_limit,
     )
     store_path = store if store is not None else default_store_path(output)
     try:
