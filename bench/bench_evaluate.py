@@ -50,6 +50,43 @@ def _runs(missions: int, seeds: int, seed: int = 7):
     )
 
 
+TINY = """mission tiny
+radio range 6
+move range 3
+base hb at (0, 0)
+target t1 at (3, 0)
+uav u1 at hb
+"""
+"""A mission that plans and simulates in milliseconds: its runs measure the engines' overhead."""
+
+
+def _tiny_runs(count: int):
+    return build_runs(
+        [SuiteMission("tiny.mission", TINY)],
+        strategies=["aware"],
+        seeds=list(range(count)),
+        replans=[True],
+        network="ideal",
+        time_limit=30.0,
+    )
+
+
+def _overhead(client, count: int = 60) -> dict[str, float]:
+    """Per-run cost of each engine on runs that do almost nothing (ms), after a warm-up."""
+    tiny = _tiny_runs(count)
+    _timed(tiny[:1], run_inline)
+    inline, _ = _timed(tiny, run_inline)
+    local, _ = _timed(tiny, lambda t: run_local(t, 1))
+    dask, _ = _timed(tiny, lambda t: run_dask(t, client))
+    return {
+        "runs": count,
+        "inline_ms_per_run": round(1000 * inline / count, 1),
+        "local_1_worker_ms_per_run": round(1000 * local / count, 1),
+        "dask_ms_per_run": round(1000 * dask / count, 1),
+        "dask_overhead_ms_per_run": round(1000 * (dask - inline) / count, 1),
+    }
+
+
 def _timed(runs, engine) -> tuple[float, list[dict]]:
     with tempfile.TemporaryDirectory() as tmp:
         store = ResultsStore(Path(tmp) / "runs.jsonl")
@@ -65,7 +102,26 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--missions", type=int, default=6)
     parser.add_argument("--seeds", type=int, default=2)
+    parser.add_argument(
+        "--overhead-only", action="store_true", help="Only the per-run overhead on tiny runs."
+    )
     args = parser.parse_args()
+    if args.overhead_only:
+        from distributed import Client, LocalCluster
+
+        with (
+            LocalCluster(
+                n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None
+            ) as cluster,
+            Client(cluster) as client,
+        ):
+            _timed(_tiny_runs(1), lambda t: run_dask(t, client))
+            figures = _overhead(client)
+        figures["loadavg"] = [round(x, 2) for x in os.getloadavg()]
+        print(json.dumps(figures, indent=2, sort_keys=True))
+        out = ROOT / "bench" / "results" / "evaluate-overhead.json"
+        out.write_text(json.dumps(figures, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+        return
     runs = _runs(args.missions, args.seeds)
     cores = default_workers()
     load_before = os.getloadavg()
@@ -101,6 +157,7 @@ def main() -> None:
         ):
             _timed(warmup, lambda t: run_dask(t, client))  # the worker's imports
             dask_seconds, rows = _timed(runs, lambda t: run_dask(t, client))
+            results["tiny_runs"] = _overhead(client)
         assert rows == reference, "rows differ between Dask and local processes"
         overhead = (dask_seconds - inline_seconds) / len(runs)
         table.append(("dask, 1 worker", dask_seconds, local[1] / dask_seconds))
