@@ -127,6 +127,9 @@ def write_rows(path: Path, rows: Iterable[Mapping[str, Any]], *, timing: bool = 
         try:
             with os.fdopen(fd, "wb") as f:
                 f.write(data)
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 would hide the results from others
             os.replace(tmp, path)
         except BaseException:
             os.unlink(tmp)
