@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from tests.support.evaluate_tasks import CRASH_SEED, LIMITS, crash_on_seed
+from tests.support.evaluate_tasks import CRASH_SEED, LIMITS, always_crash, crash_on_seed
 from uavdsl.cli.app import app
 from uavdsl.evaluate.engines import EngineError, run_dask, run_local
 from uavdsl.evaluate.evaluation import evaluate
@@ -152,3 +152,11 @@ def test_resume_after_a_killed_evaluation_gives_the_rows_of_an_uninterrupted_one
     assert result.exit_code == 0, result.output
     assert f"{kept} from" in result.output
     assert _plain(read_rows(out)) == _plain(reference_rows)
+
+
+def test_workers_that_keep_dying_stop_the_evaluation_instead_of_failing_every_run(
+    runs: list[RunSpec], tmp_path: Path
+) -> None:
+    tasks = [dataclasses.replace(runs[0], seed=100 + i) for i in range(12)]
+    with pytest.raises(EngineError, match="worker processes in a row died"):
+        evaluate(tasks, lambda t: run_local(t, 1, always_crash), ResultsStore(tmp_path / "s"))

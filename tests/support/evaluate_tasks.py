@@ -22,3 +22,8 @@ REASONING_LIMIT = 60.0
 """Seconds per agent reasoning call: so generous that no wall-clock limit triggers even on a
 loaded machine, so every row is reproducible and engines can be compared row for row."""
 LIMITS = ["--reasoning-limit", str(REASONING_LIMIT)]
+
+
+def always_crash(spec: RunSpec) -> dict[str, Any]:
+    """A worker that cannot run anything."""
+    os._exit(3)

@@ -24,6 +24,11 @@ Task = tuple[int, RunSpec]
 Result = tuple[int, dict[str, Any]]
 
 
+MAX_DEATHS_IN_A_ROW = 5
+"""Workers that may die one after the other, with no run finished in between, before the
+engine gives up (a worker that cannot even start would otherwise fail every run)."""
+
+
 class EngineError(Exception):
     """The engine cannot run at all (a scheduler that does not answer, a missing extra)."""
 
@@ -92,6 +97,7 @@ def run_local(
         child.close()
         return _Slot(process, parent)
 
+    deaths = 0
     try:
         for _ in range(max(1, min(workers, len(pending)))):
             slots.append(start())
@@ -111,7 +117,15 @@ def run_local(
                 assert task is not None
                 try:
                     result = slot.conn.recv()
+                    deaths = 0
                 except (EOFError, OSError):
+                    deaths += 1
+                    if deaths > MAX_DEATHS_IN_A_ROW:
+                        raise EngineError(
+                            f"{deaths} worker processes in a row died without finishing a run "
+                            f"(the last with exit code {slot.process.exitcode}): the workers "
+                            "cannot run; nothing was lost, the finished runs are kept"
+                        ) from None
                     slot.process.join(timeout=5)
                     code = slot.process.exitcode
                     result = (
