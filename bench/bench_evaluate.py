@@ -87,6 +87,32 @@ def _overhead(client, count: int = 60) -> dict[str, float]:
     }
 
 
+def _burn(n: int) -> float:
+    x = 0
+    for i in range(n):
+        x += i * i
+    return float(x)
+
+
+def machine_parallelism(n: int = 10_000_000) -> float:
+    """The speed-up of 2 processes burning CPU over 1: what this machine gives right now.
+
+    A control for the engines' speed-up: on a shared machine whose other jobs
+    hold the cores, no engine can get more than this.
+    """
+    import multiprocessing
+
+    start = time.perf_counter()
+    _burn(n)
+    one = time.perf_counter() - start
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        pool.map(_burn, [1000, 1000])  # start-up out of the measurement
+        start = time.perf_counter()
+        pool.map(_burn, [n, n])
+        two = time.perf_counter() - start
+    return 2 * one / two
+
+
 def _timed(runs, engine) -> tuple[float, list[dict]]:
     with tempfile.TemporaryDirectory() as tmp:
         store = ResultsStore(Path(tmp) / "runs.jsonl")
@@ -165,6 +191,7 @@ def main() -> None:
             "seconds": round(dask_seconds, 3),
             "overhead_ms_per_run": round(1000 * overhead, 1),
         }
+    results["machine_parallelism_2_processes"] = round(machine_parallelism(), 2)
     results["loadavg_before"] = [round(x, 2) for x in load_before]
     results["loadavg_after"] = [round(x, 2) for x in os.getloadavg()]
     print(f"{len(runs)} runs (plan + simulate, replanning agents), {cores} cores")
@@ -176,6 +203,10 @@ def main() -> None:
             "Dask overhead per run against the same runs in this process: "
             f"{results['dask']['overhead_ms_per_run']} ms"
         )
+    print(
+        "control: 2 processes burning CPU run "
+        f"{results['machine_parallelism_2_processes']}x as fast as 1 on this machine right now"
+    )
     print(f"load average before {results['loadavg_before']}, after {results['loadavg_after']}")
     out = ROOT / "bench" / "results" / "evaluate.json"
     out.write_text(json.dumps(results, indent=2, sort_keys=True) + "\n", encoding="utf-8")
