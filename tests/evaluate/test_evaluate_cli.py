@@ -208,3 +208,15 @@ def test_without_matplotlib_the_report_names_the_extra_to_install(
     result = runner.invoke(app, ["report", str(evaluated), "-o", str(tmp_path / "r.html")])
     assert result.exit_code == 2
     assert "need matplotlib: pip install 'uavdsl[eval]'" in result.output
+
+
+def test_a_network_this_build_cannot_simulate_is_refused_before_any_run(
+    suite: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from uavdsl.evaluate import pipeline
+
+    monkeypatch.setattr(pipeline, "SIMULATED_NETWORKS", ("ideal",))
+    result = _evaluate(suite, tmp_path / "r.csv", "--network", "unreliable")
+    assert result.exit_code == 2
+    assert "simulates only ideal; no run started" in result.output
+    assert not default_store_path(tmp_path / "r.csv").exists()

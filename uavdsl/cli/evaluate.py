@@ -255,6 +255,13 @@ def evaluate_command(
         raise typer.BadParameter("choose both, on or off", param_hint="--replan")
     if network not in NETWORK_SETTINGS:
         raise typer.BadParameter(f"choose {', '.join(NETWORK_SETTINGS)}", param_hint="--network")
+    from uavdsl.evaluate.pipeline import SIMULATED_NETWORKS
+
+    if network != "file" and network not in SIMULATED_NETWORKS:
+        exit_cannot_run(
+            f"uavdsl: error: --network {network}: this build simulates only "
+            f"{', '.join(SIMULATED_NETWORKS)}; no run started"
+        )
     if workers is not None and scheduler is not None:
         raise typer.BadParameter("give --workers or --scheduler, not both", param_hint="--workers")
     seed_list = _parse_seeds(seeds)

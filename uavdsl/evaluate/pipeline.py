@@ -22,6 +22,7 @@ __all__ = [
     "plan",
     "fly",
     "resolve_network",
+    "SIMULATED_NETWORKS",
 ]
 
 NETWORK_SETTINGS = ("ideal", "unreliable", "file")
@@ -101,6 +102,10 @@ def plan(mission: Mission, strategy: str, time_limit: float | None) -> PlanOutco
         timed_out=result.stats.timed_out,
         seconds=time.perf_counter() - start,
     )
+
+
+SIMULATED_NETWORKS = ("ideal",)
+"""The networks this build can simulate (the unreliable one plugs in here)."""
 
 
 def _network(mission: Mission, network: str, seed: int):
