@@ -28,6 +28,7 @@ ORDER = [
     "runtime",
     "render",
     "export",
+    "evaluate",
     "api",
     "lsp",
     "cli",

@@ -221,6 +221,7 @@ COMMAND_MODULES = (
     "uavdsl.cli.simulate:simulate",
     "uavdsl.cli.render:render",
     "uavdsl.cli.export:export",
+    "uavdsl.cli.evaluate:generate,evaluate,report",
     "uavdsl.cli.fmt:fmt",
     "uavdsl.cli.lsp:lsp",
 )
