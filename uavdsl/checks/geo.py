@@ -14,6 +14,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from uavdsl.checks.once import first_of_each
 from uavdsl.diagnostics import Diagnostic, Severity, Span
 from uavdsl.grammar.ast import (
     GEO_STATEMENTS,
@@ -96,15 +97,7 @@ class _GeoChecker:
 
     def once(self, found: list[Statement], what: str) -> Statement | None:
         """The first statement of a kind; repetitions are E206, as for `horizon`."""
-        for extra in found[1:]:
-            self.error(
-                "E206",
-                f"`{what}` is given more than once",
-                extra.span,
-                help="keep one of them",
-                notes=((f"first `{what}` here", found[0].span),),
-            )
-        return found[0] if found else None
+        return first_of_each(self, found, lambda s: (what, f"`{what}`")).get(what)
 
     def degrees(self, value: Real, what: str, bound: int, code: str, help: str) -> float | None:
         if not math.isfinite(value.value) or abs(value.value) > bound:

@@ -16,6 +16,7 @@ from collections.abc import Sequence
 from typing import Protocol
 
 from uavdsl import limits
+from uavdsl.checks.once import first_of_each
 from uavdsl.diagnostics import Diagnostic, Severity, Span
 from uavdsl.grammar.ast import (
     NETWORK_STATEMENTS,
@@ -69,21 +70,7 @@ def check_network(
     mine = [s for s in statements if isinstance(s, NETWORK_STATEMENTS)]
     if not mine:
         return NetworkSettings()
-    first: dict[str, Statement] = {}
-    for s in mine:
-        if isinstance(s, TrafficDecl):
-            continue
-        key, what = _KEYS[type(s)]
-        if key in first:
-            checker.error(
-                "E206",
-                f"{what} is given more than once",
-                s.span,
-                help="keep one of them",
-                notes=((f"first {what} here", first[key].span),),
-            )
-        else:
-            first[key] = s
+    first = first_of_each(checker, mine, lambda s: _KEYS.get(type(s)))  # flows may repeat
     settings: dict = {"declared": True, "spans": {k: s.span for k, s in first.items()}}
     band = first.get("bandwidth")
     what = "the bandwidth"

@@ -23,6 +23,7 @@ from uavdsl import limits
 from uavdsl.checks.events import event_issues
 from uavdsl.checks.geo import geo_reference
 from uavdsl.checks.network import check_network
+from uavdsl.checks.once import first_of_each
 from uavdsl.diagnostics import Diagnostic, Span
 from uavdsl.grammar.ast import (
     LOST_LINK_BEHAVIOURS,
@@ -160,6 +161,21 @@ class _Decl:
     point: Point | None = None
 
 
+def _once_only_kind(s: Statement) -> tuple[str, str] | None:
+    """The kind of a once-only statement of the core language, and how messages quote it."""
+    if isinstance(s, MissionDecl):
+        return "mission", "`mission`"
+    if isinstance(s, RangeDecl):
+        return s.kind, f"`{s.kind} range`"
+    if isinstance(s, HorizonDecl):
+        return "horizon", "`horizon`"
+    if isinstance(s, OptimizeDecl):
+        return "optimize", "`optimize`"
+    if isinstance(s, LostLinkDecl):
+        return "lost link", "`lost link`"
+    return None
+
+
 @dataclass
 class _Checker:
     """One run of the checks over one mission; accumulates diagnostics."""
@@ -274,31 +290,7 @@ class _Checker:
 
     def _singletons(self, stmts: Sequence[Statement]) -> dict[str, Statement]:
         """First occurrence of each once-only statement; repetitions are E206."""
-        first: dict[str, Statement] = {}
-        for s in stmts:
-            if isinstance(s, MissionDecl):
-                key, what = "mission", "`mission`"
-            elif isinstance(s, RangeDecl):
-                key, what = s.kind, f"`{s.kind} range`"
-            elif isinstance(s, HorizonDecl):
-                key, what = "horizon", "`horizon`"
-            elif isinstance(s, OptimizeDecl):
-                key, what = "optimize", "`optimize`"
-            elif isinstance(s, LostLinkDecl):
-                key, what = "lost link", "`lost link`"
-            else:
-                continue
-            if key in first:
-                self.error(
-                    "E206",
-                    f"{what} is given more than once",
-                    s.span,
-                    help="keep one of them",
-                    notes=((f"first {what} here", first[key].span),),
-                )
-            else:
-                first[key] = s
-        return first
+        return first_of_each(self, stmts, _once_only_kind)
 
     # -- numbers: E205, E301, E601 ---------------------------------------------------
 
