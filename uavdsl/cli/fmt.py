@@ -110,11 +110,11 @@ def _format_one(path: Path, *, check: bool, diff: bool) -> tuple[str, str | None
 
 def _format_stdin(*, check: bool) -> int:
     """Format stdin to stdout (for editors' format-on-save); nothing on stdout on an error."""
-    import click
+    import sys
 
     from uavdsl import limits
 
-    data = click.get_binary_stream("stdin").read(limits.MAX_FILE_BYTES + 1)
+    data = sys.stdin.buffer.read(limits.MAX_FILE_BYTES + 1)
     source, formatted, errors = _formatted(data, "<stdin>")
     if source is None or formatted is None:
         typer.echo(errors, err=True)
