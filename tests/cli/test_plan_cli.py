@@ -11,25 +11,14 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
+from tests.support.missions import BRIDGE_LINE
 from uavdsl.cli.app import app
 from uavdsl.plan import Plan
 
 runner = CliRunner()
 
-BRIDGE = """\
-mission bridge_line
-radio range 2
-move range 1
-horizon 10
-base hb at (0, 0)
-target t1 at (4, 0)
-waypoints from (0, 0) to (4, 0) step 1
-uav u1 at hb
-uav u2 at hb
-"""
 
-
-def _mission(tmp_path: Path, text: str = BRIDGE, name: str = "m.mission") -> Path:
+def _mission(tmp_path: Path, text: str = BRIDGE_LINE, name: str = "m.mission") -> Path:
     path = tmp_path / name
     path.write_text(text, encoding="utf-8")
     return path
@@ -98,7 +87,7 @@ def test_strategy_all_compares_prediction_and_real_world(tmp_path: Path) -> None
 
 
 def test_no_plan_exits_1_with_the_reason(tmp_path: Path) -> None:
-    path = _mission(tmp_path, BRIDGE.replace("horizon 10", "horizon 3"))
+    path = _mission(tmp_path, BRIDGE_LINE.replace("horizon 10", "horizon 3"))
     result = runner.invoke(app, ["plan", str(path)])
     assert result.exit_code == 1
     assert "no plan reaches the goal within horizon 3" in result.stdout
@@ -119,7 +108,7 @@ def test_an_unreachable_target_is_not_advised_a_larger_horizon(tmp_path: Path) -
 
 
 def test_bad_mission_exits_2_with_diagnostics(tmp_path: Path) -> None:
-    path = _mission(tmp_path, BRIDGE.replace("target t1 at (4, 0)", "target t1 at nowhere"))
+    path = _mission(tmp_path, BRIDGE_LINE.replace("target t1 at (4, 0)", "target t1 at nowhere"))
     result = runner.invoke(app, ["plan", str(path)])
     assert result.exit_code == 2
     assert f"{path}:" in result.stderr

@@ -17,24 +17,12 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner
 
-from tests.support.missions import line_mission, tiny_mission
+from tests.support.missions import BRIDGE_LINE, line_mission, tiny_mission
 from uavdsl.cli.app import app
 from uavdsl.solve import NoPlan, plan_mission, planner
 from uavdsl.solve.budget import Budget, Deadline
 
 runner = CliRunner()
-
-MISSION_TEXT = """\
-mission bridge_line
-radio range 2
-move range 1
-horizon 10
-base hb at (0, 0)
-target t1 at (4, 0)
-waypoints from (0, 0) to (4, 0) step 1
-uav u1 at hb
-uav u2 at hb
-"""
 
 
 def _grid(objectives: tuple[str, ...] = ("length", "staleness")):
@@ -160,14 +148,14 @@ def test_plan_starts_its_deadline_before_loading_the_mission(
     monkeypatch.setattr(cli_plan, "Deadline", fake_deadline)
     monkeypatch.setattr(cli_plan, "load_mission", slow_load)
     path = tmp_path / "m.mission"
-    path.write_text(MISSION_TEXT, encoding="utf-8")
+    path.write_text(BRIDGE_LINE, encoding="utf-8")
     result = runner.invoke(app, ["plan", str(path), "--time-limit", "5", "--format", "json"])
     assert made and made[0].fired
-    if result.exit_code == 0:
-        assert json.loads(result.stdout)["reproducible"] is False
-    else:
-        assert result.exit_code == 1
-        assert json.loads(result.stdout)["reproducible"] is False
+    # No time is left for the search: no plan (exit 1), and the document says
+    # the clock decided it.
+    assert result.exit_code == 1, result.output
+    assert json.loads(result.stdout)["format"] == "uavdsl-no-plan/1"
+    assert json.loads(result.stdout)["reproducible"] is False
 
 
 def test_plan_all_shares_one_deadline_between_the_strategies(
@@ -184,7 +172,7 @@ def test_plan_all_shares_one_deadline_between_the_strategies(
 
     monkeypatch.setattr(cli_plan, "plan_mission", spy)
     path = tmp_path / "m.mission"
-    path.write_text(MISSION_TEXT, encoding="utf-8")
+    path.write_text(BRIDGE_LINE, encoding="utf-8")
     result = runner.invoke(app, ["plan", str(path), "--strategy", "all", "--time-limit", "60"])
     assert result.exit_code == 0, result.output
     assert len(seen) == 3
@@ -205,7 +193,7 @@ def test_simulate_passes_its_time_limit_to_the_first_plan(
 
     monkeypatch.setattr(planner, "plan_mission", spy)
     path = tmp_path / "m.mission"
-    path.write_text(MISSION_TEXT, encoding="utf-8")
+    path.write_text(BRIDGE_LINE, encoding="utf-8")
     result = runner.invoke(app, ["simulate", str(path), "--time-limit", "3"])
     assert result.exit_code in (0, 1), result.output
     assert seen == [3.0]
@@ -223,7 +211,7 @@ def test_render_strategy_passes_its_time_limit_to_the_planner(
 
     monkeypatch.setattr(planner, "plan_mission", spy)
     path = tmp_path / "m.mission"
-    path.write_text(MISSION_TEXT, encoding="utf-8")
+    path.write_text(BRIDGE_LINE, encoding="utf-8")
     out = tmp_path / "m.svg"
     result = runner.invoke(
         app, ["render", str(path), "--strategy", "aware", "--time-limit", "4", "-o", str(out)]

@@ -16,7 +16,7 @@ from collections.abc import Iterable, Mapping
 
 from uavdsl.model import Event, Mission, Point
 
-__all__ = ["tiny_mission", "line_mission"]
+__all__ = ["tiny_mission", "line_mission", "BRIDGE_LINE"]
 
 
 def _pair(a: Point, b: Point) -> tuple[Point, Point]:
@@ -110,3 +110,17 @@ def line_mission(
         horizon=horizon,
         objectives=objectives,
     )
+
+
+BRIDGE_LINE = """\
+mission bridge_line
+radio range 2
+move range 1
+horizon 10
+base hb at (0, 0)
+target t1 at (4, 0)
+waypoints from (0, 0) to (4, 0) step 1
+uav u1 at hb
+uav u2 at hb
+"""
+"""Mission text: a target four steps out on a line, reached with u2 as a radio bridge."""
