@@ -87,9 +87,9 @@ def _outcome(report: SimulationReport) -> str:
 
 def _outcome_line(report: SimulationReport) -> str:
     """The outcome, marked when a wall-clock limit stopped a reasoning call (the run then
-    depends on the machine's speed: ``SimulationReport.reproducible``, where it exists)."""
+    depends on the machine's speed: ``SimulationReport.reproducible``)."""
     line = _outcome(report)
-    if getattr(report, "reproducible", True) is False:
+    if not report.reproducible:
         line += "; NOT REPRODUCIBLE: a reasoning call hit its wall-clock limit"
     return line
 

@@ -143,19 +143,14 @@ def fly(
     )
     seconds = time.perf_counter() - start
     agents = report.agents.values()
-    timeouts = sum(
-        1 for a in agents for c in a.calls if getattr(c, "status", "").startswith("timeout")
-    )
-    # Spec section 11: a run in which a wall-clock limit triggered is not reproducible.
-    reproducible = getattr(report, "reproducible", None)
-    if reproducible is None:
-        reproducible = timeouts == 0
+    # Calls the wall-clock safety net stopped; any one makes the run not reproducible.
+    timeouts = sum(1 for a in agents for c in a.calls if c.stopped_by == "wall-clock")
     return Flight(
         length=report.metrics.length,
         staleness=report.metrics.staleness,
         explanations=sum(len(a.explanations) for a in agents),
         replans=sum(a.replans for a in agents),
         timeouts=timeouts,
-        reproducible=bool(reproducible),
+        reproducible=report.reproducible,
         seconds=seconds,
     )
