@@ -202,3 +202,28 @@ def test_the_domain_is_ground_only_as_far_as_needed_and_extended_for_a_longer_pl
     # Six moves are needed: more steps than the first grounding had, so it grew.
     assert outcome is not None and outcome.reaches_goal and outcome.received == {"t1": 6}
     assert r.bound >= 6
+
+
+def test_a_new_plan_starts_from_the_state_now_and_reports_steps_of_the_mission():
+    m = _line_mission()
+    path = tuple((x, 0) for x in range(7))
+    r = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path})
+    world = GroundTruth(m)
+    for s in range(3):
+        r.observe(world.observe("u1"))
+        if s < 2:
+            r.record(s, path[s + 1])
+            world.advance({"u1": path[s + 1]})
+    outcome = r.compute_plan(2)
+    # The plan program's step 0 is now (step 2): the path starts where u1 is,
+    # and the base is predicted to receive t1 at step 6 of the mission.
+    assert outcome is not None and outcome.path[0] == (2, 0) and outcome.path[-1] == (6, 0)
+    assert outcome.received == {"t1": 6}
+    assert [c.function for c in r.calls] == ["locate", "compute_plan"]
+
+
+def test_after_an_abort_the_new_plan_does_not_count_on_the_uav_that_stopped():
+    decisions = _watch(_two_uavs([Event(0, "abort", ("u2",))]), 2)
+    assert decisions[1].explanation == ("aborted(u2)",) and decisions[1].replanned
+    # u2 was to take t1 at (4, 0); it stays at the base, so u1 flies there itself.
+    assert decisions[1].plan is not None and (4, 0) in decisions[1].plan

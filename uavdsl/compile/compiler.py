@@ -89,8 +89,12 @@ class Program:
         return f"clingo {files}"
 
 
-def compile_mission(mission: Mission, strategy: str = "aware") -> Program:
+def compile_mission(mission: Mission, strategy: str = "aware", *, starts: bool = True) -> Program:
     """Compile a checked mission for one strategy (``aware``, ``optimistic``, ``unaware``).
+
+    ``starts=False`` leaves out the UAVs' start locations (``start/2``), for programs
+    that begin from another state: an agent's replanning starts where it believes
+    every UAV is now.
 
     Raises :class:`~uavdsl.compile.size.ProgramTooLarge` before building
     anything when the program would exceed the limits of :mod:`uavdsl.limits`.
@@ -100,7 +104,7 @@ def compile_mission(mission: Mission, strategy: str = "aware") -> Program:
     bound = length_lower_bound(mission, strategy)
     writer = _FactWriter()
     _header(writer, mission, strategy, modules, bound)
-    _objects(writer, mission)
+    _objects(writer, mission, starts)
     _geometry(writer, mission)
     if strategy == "aware":
         _radio(writer, mission)
@@ -163,7 +167,7 @@ def _header(
     w.blank()
 
 
-def _objects(w: _FactWriter, mission: Mission) -> None:
+def _objects(w: _FactWriter, mission: Mission, starts: bool) -> None:
     w.comment("objects")
     w.fact("base", name_term(mission.base))
     for r in mission.relays:
@@ -173,12 +177,12 @@ def _objects(w: _FactWriter, mission: Mission) -> None:
     for u in mission.uavs:
         w.fact("uav", name_term(u))
     w.blank()
-    w.comment("where things are: fixed radio nodes, targets, UAV starts")
+    w.comment("where things are: fixed radio nodes, targets" + (", UAV starts" if starts else ""))
     for n in (mission.base, *mission.relays):
         w.fact("node_at", name_term(n), point_term(mission.position[n]))
     for t in mission.targets:
         w.fact("target_at", name_term(t), point_term(mission.position[t]))
-    for u in mission.uavs:
+    for u in mission.uavs if starts else ():
         w.fact("start", name_term(u), point_term(mission.position[u]))
     w.blank()
 

@@ -1,12 +1,12 @@
-"""An agent's four reasoning functions as calls on one clingo program (spec section 6).
+"""An agent's four reasoning functions as calls on its history program (spec section 6).
 
 :class:`Reasoner` grounds, once per agent, the planner's domain modules
 (``motion.lp``, ``network.lp``, ``pictures.lp``, ``aware.lp`` from
-:mod:`uavdsl.compile`) with the agent's own module ``asp/agent.lp`` for the whole
-horizon. The history then grows by small program parts: ``observed(s)`` with
-the ``obs/3`` facts of step ``s`` and ``did(s)`` with its ``hpd/2`` fact. Each
-call only switches externals (``explaining/1``, ``accepted/2``, ``goal_check/1``,
-``planning``, ``heed/1``) and solves:
+:mod:`uavdsl.compile`) with the agent's own module ``asp/agent.lp``, as far as
+its plans need. The history then grows by small program parts: ``observed(s)``
+with the ``obs/3`` facts of step ``s`` and ``did(s)`` with its ``hpd/2`` fact.
+Each call only switches externals (``explaining/1``, ``accepted/2``,
+``goal_check/1``, ``locating``, ``heed/1``) and solves:
 
 - :meth:`Reasoner.consistent` -- the negation of the paper's ``unexpected``:
   is the history a model of the domain with the accepted explanation and the
@@ -17,7 +17,9 @@ call only switches externals (``explaining/1``, ``accepted/2``, ``goal_check/1``
   the history consistent again;
 - :meth:`Reasoner.goal_achieved` -- does the base have every picture in every
   model of the history?
-- :meth:`Reasoner.compute_plan` -- the agent's own moves from now on.
+- :meth:`Reasoner.compute_plan` -- the agent's own moves from now on: the state
+  now is read from one model of the history, and the plan is optimized in a
+  small program of its own that starts there (``asp/replan.lp``).
 
 With ``reuse=False`` every call builds and grounds a fresh program with the
 whole history instead; the answers are equally good (ties between equally
@@ -60,6 +62,8 @@ AGENT_MODULE = Path(str(resources.files("uavdsl.runtime") / "asp" / "agent.lp"))
 """The agent's module; it extends the planner's domain modules (it never replaces them)."""
 TRANSFER_MODULE = Path(str(resources.files("uavdsl.runtime") / "asp" / "transfer.lp"))
 """Transfers that did not complete on the unreliable network (``docs/network.md``)."""
+REPLAN_MODULE = Path(str(resources.files("uavdsl.runtime") / "asp" / "replan.lp"))
+"""compute_plan's own program: the agent's moves from the state it believes the world is in."""
 
 _OPTIONS = ("--parallel-mode=1", "--warn=none")
 
@@ -193,7 +197,7 @@ def _steps(first: int, last: int) -> list[tuple[str, Sequence[clingo.Symbol]]]:
     return parts
 
 
-_PLANNING = clingo.Function("planning")
+_LOCATING = clingo.Function("locating")
 
 
 def lookahead(mission: Mission) -> int:
@@ -269,6 +273,9 @@ class Reasoner:
         self._cell = len(mission.uavs) * len(mission.locations)
         self._base = self._instance(mission, uav, mission_plan)
         self._modules = (*strategy_modules("aware", planner=False), AGENT_MODULE, TRANSFER_MODULE)
+        self._static = compile_mission(mission, "aware", starts=False).facts
+        self._replan_modules = (*strategy_modules("aware", planner=False), REPLAN_MODULE)
+        self._mission_plan = {v: tuple(p) for v, p in mission_plan.items()}
         self._parts: list[tuple[str, str, str, int]] = []
         """History parts in order: (name, facts, rule part, step)."""
         self._observed: set[int] = set()
@@ -423,7 +430,7 @@ class Reasoner:
         *,
         explaining: bool = False,
         goal: bool = False,
-        planning: bool = False,
+        locating: bool = False,
         heed_now: bool = True,
     ) -> dict[clingo.Symbol, bool]:
         want: dict[clingo.Symbol, bool] = {}
@@ -439,15 +446,12 @@ class Reasoner:
             # surprise: only a plan that relied on it is checked against it.
             for s in range(max(self._explained_at, now), self.bound):
                 want[clingo.Function("frozen", [_num(s)])] = True
-        want[clingo.Function("last", [_num(self.bound)])] = True
         if goal:
             want[clingo.Function("goal_check", [_num(now)])] = True
-        if planning:
-            want[_PLANNING] = True
-            if _lossy(self.mission):  # transfer.lp: plan to deliver over short links
-                for s in range(now + 1, self.bound + 1):
-                    want[clingo.Function("ahead", [_num(s)])] = True
-        if (planning or goal) and _lossy(self.mission):
+        if locating:
+            want[_LOCATING] = True
+            want[clingo.Function("now", [_num(now)])] = True
+        if (locating or goal) and _lossy(self.mission):
             # transfer.lp: the agent keeps custody of its pictures until it sees the base
             for s in range(self._base_seen + 1, self.bound + 1):
                 want[clingo.Function("custody", [_num(s)])] = True
@@ -486,6 +490,20 @@ class Reasoner:
             for sym in want:
                 ctl.assign_external(sym, True)
             ground = time.perf_counter() - t0
+        return self._run(ctl, function, now, optimize, t0, ground, assumptions, record)
+
+    def _run(
+        self,
+        ctl: clingo.Control,
+        function: str,
+        now: int,
+        optimize: bool,
+        t0: float,
+        ground: float,
+        assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
+        record: bool = True,
+    ) -> _Result:
+        """Solve ``ctl`` as it is, within the conflict budget and the safety net; record it."""
         config = ctl.configuration
         config.solve.opt_mode = "opt" if optimize else "ignore"  # type: ignore[union-attr]
         config.solver.opt_strategy = _OPT_STRATEGY  # type: ignore[union-attr]
@@ -663,29 +681,54 @@ class Reasoner:
     def compute_plan(self, now: int) -> PlanOutcome | None:
         """The agent's own path from ``now`` on; ``None`` when no plan was found in time.
 
-        One optimization (core-guided, which proves the lower bounds of the
-        mission length quickly) over the objectives of ``agent.lp``, with every
-        UAV that moved unpredictably frozen from now on. When no plan reaches
-        the goal by the horizon, the plan delivers as many pictures as it can.
+        Two calls. ``locate`` finds the model of the history (with the accepted
+        explanation) in which the UAVs that moved unpredictably moved least, and
+        reads the state at ``now`` from it. ``compute_plan`` then optimizes, in
+        a program of its own (``asp/replan.lp``) that starts from that state, the
+        objectives of the agent's plan; core-guided optimization proves their
+        bounds quickly. The others follow the mission plan, stay where they are
+        when they aborted or moved unpredictably. When no plan reaches the goal
+        within the steps ground so far, it grounds up to the lookahead and plans
+        again; when none does by then, the plan delivers as many pictures as it can.
         """
-        r = self._solve("compute_plan", now, self._externals(now, planning=True), optimize=True)
+        located = self._solve("locate", now, self._externals(now, locating=True), optimize=True)
+        if not located.has_model:
+            return None
+        t0 = time.perf_counter()
+        ctl = clingo.Control([*_OPTIONS, f"--seed={self.seed}"])
+        ctl.add("base", [], self._replan_instance(now, located.symbols))
+        for module in self._replan_modules:
+            ctl.load(str(module))
+        first = self.bound - now
+        ctl.ground([("base", []), ("check", [_num(0)]), *_steps(1, first)])
+        last = clingo.Function("last", [_num(first)])
+        ctl.assign_external(last, True)
+        self.work += (first + 1) * self._cell
+        r = self._run(ctl, "compute_plan", now, True, t0, time.perf_counter() - t0)
         reach = min(self.horizon, now + self.lookahead)
-        while self.bound < reach and not (r.has_model and _delivers_all(r, self.mission)):
+        if self.bound < reach and not (r.has_model and _delivers_all(r, self.mission)):
             # No plan reaches the goal within the steps ground so far: ground up to the
             # lookahead (the plan's own promise may lie beyond the bound) and plan again.
+            t0 = time.perf_counter()
             self.ensure(reach)
-            r = self._solve("compute_plan", now, self._externals(now, planning=True), optimize=True)
+            ctl.ground(_steps(first + 1, self.bound - now))
+            ctl.assign_external(last, False)
+            ctl.assign_external(clingo.Function("last", [_num(self.bound - now)]), True)
+            self.work += (self.bound - now + 1) * self._cell
+            r = self._run(ctl, "compute_plan", now, True, t0, time.perf_counter() - t0)
         if not r.has_model:
             return None
         at: dict[int, Point] = {}
-        received: dict[str, int] = {}
+        received = {
+            symbol_name(sym.arguments[0]): symbol_int(sym.arguments[1])
+            for sym in located.symbols
+            if sym.match("received", 2) and symbol_int(sym.arguments[1]) <= now
+        }
         for sym in r.symbols:
-            if sym.match("h", 2) and sym.arguments[0].match("at", 2):
-                fluent, step = sym.arguments
-                if symbol_name(fluent.arguments[0]) == self.uav:
-                    at[symbol_int(step)] = symbol_point(fluent.arguments[1])
-            elif sym.match("received", 2):
-                received[symbol_name(sym.arguments[0])] = symbol_int(sym.arguments[1])
+            if sym.match("h", 2):  # replan.lp shows only the agent's own locations
+                at[now + symbol_int(sym.arguments[1])] = symbol_point(sym.arguments[0].arguments[1])
+            elif sym.match("received", 2) and symbol_int(sym.arguments[1]) > 0:
+                received[symbol_name(sym.arguments[0])] = now + symbol_int(sym.arguments[1])
         path = tuple(at[s] for s in range(now, self.bound + 1))
         # Trailing stays carry no information: the UAV stays where its path ends.
         end = len(path)
@@ -698,3 +741,37 @@ class Reasoner:
             reaches_goal=len(received) == len(self.mission.targets),
             optimal=r.status == "optimum",
         )
+
+    def _replan_instance(self, now: int, model: Sequence[clingo.Symbol]) -> str:
+        """The facts of ``replan.lp``: the static mission and the state at ``now`` in ``model``.
+
+        The others' moves ahead are the rest of the mission plan, except for a UAV
+        that the accepted explanation says aborted or moves unpredictably: it stays.
+        """
+        stays = {
+            symbol_name(e.arguments[0])
+            for e, _ in self._accepted
+            if e.match("aborted", 1) or e.match("unpredictable", 1)
+        }
+        lines = [self._static, _fact("me", name_term(self.uav))]
+        step = _num(now)
+        for sym in model:
+            if sym.match("h", 2) and sym.arguments[1] == step and sym.arguments[0].match("at", 2):
+                lines.append(_fact("start", *sym.arguments[0].arguments))
+            elif sym.match("believed", 1):
+                lines.append(_fact("h", sym.arguments[0], _num(0)))
+        for v, path in self._mission_plan.items():
+            if v == self.uav or v in stays:
+                continue
+            for s in range(now, min(len(path) - 1, self.horizon)):
+                if path[s + 1] != path[s]:
+                    lines.append(
+                        _fact("planned_move", name_term(v), point_term(path[s + 1]), _num(s - now))
+                    )
+        for a, b in sorted(self.blocked_pairs):
+            lines.append(_fact("blocked", point_term(a), point_term(b)))
+            lines.append(_fact("blocked", point_term(b), point_term(a)))
+        if _lossy(self.mission):
+            lines.append("lossy_network.")
+            lines.extend(_fact("lossy_spot", point_term(p)) for p in lossy_spots(self.mission))
+        return "\n".join(lines) + "\n"

@@ -12,16 +12,20 @@
 %   observed(s)   obs(F,true|false,s) facts: what the UAV observed at step s;
 %   did(s)        hpd(move(U,M),s): the move the UAV attempted during s.
 %
-% Every call of the four reasoning functions uses the same ground program; the
-% externals below select what it computes (see reasoning.py):
+% Every call of the reasoning functions on the history uses the same ground
+% program; the externals below select what it computes (see reasoning.py):
 %   explaining(S)  exogenous actions at step S may be hypothesized (explain);
 %   accepted(E,S)  the agent's current explanation: E occurred at S;
 %   goal_check(S)  look for a model in which the base lacks a picture at S;
-%   planning       the objectives of compute_plan are active.
+%   locating       compute_plan's first call: the model with the fewest
+%                  unpredictable moves, whose state at now(S) is read back;
+%   now(S)         S is the current step (the believed state is shown).
+% compute_plan itself runs on a program of its own, replan.lp, which starts
+% from that state.
 
 #program base.
 
-#external planning.
+#external locating.
 
 % A radio node that is down from step 0 on: o(break(N),-1), so that even the
 % first observation can be explained.
@@ -85,7 +89,8 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 
 % ---------------------------------------------------------------------------
 % The agent's own moves: attempted moves are read from the history (did(s));
-% the future ones are its plan (compute_plan chooses them).
+% the future ones are free here (plan_holds assumes the current plan's;
+% compute_plan chooses new ones in replan.lp).
 { o(move(U,M),t-1) : move_ok(U,M,t-1) } 1 :- me(U).
 
 % A pair found blocked before (did(S), see below) stays blocked: the same rule
@@ -108,10 +113,12 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 #show h(has(B,T),t) : h(has(B,T),t), base(B).
 #show h(down(U),t) : h(down(U),t), me(U).
 
-% last(S): S is the last step ground so far (exactly one is true).
-#external last(t).
-undelivered(T,t) :- last(t), target(T), not delivered(T,t).
-#minimize{ 1@4,T,t : undelivered(T,t), planning }.
+% The believed state at now (now(S) is on only in compute_plan's locating
+% call): what every node holds and which nodes are down, read back by
+% reasoning.py as the start of replan.lp (with the UAVs' locations above).
+#external now(t).
+#show believed(has(N,T)) : h(has(N,T),t), now(t).
+#show believed(down(N)) : h(down(N),t), now(t).
 
 #external goal_check(t).
 % goal_achieved: is there a model in which some picture is not at the base at S?
@@ -120,26 +127,18 @@ undelivered(T,t) :- last(t), target(T), not delivered(T,t).
 % ---------------------------------------------------------------------------
 % The diagnosis prefers fewer events, and a UAV that stopped over one that
 % moved unpredictably (weights: break 1, repair 1, aborted 1, block 1,
-% unpredictable 2). Priority 9 is above every planning objective.
+% unpredictable 2). Priority 9 is above the locating objective (priority 5).
 #minimize{ 1@9,break(N),t : o(break(N),t-1), explaining(t-1) }.
 #minimize{ 1@9,repair(N),t : o(repair(N),t-1), explaining(t-1) }.
 #minimize{ 1@9,aborted(V),t : o(aborted(V),t-1), explaining(t-1) }.
 #minimize{ 2@9,unpredictable(V),t : o(unpredictable(V),t-1), explaining(t-1) }.
 
 % ---------------------------------------------------------------------------
-% compute_plan's objectives, lexicographic (higher priority first):
-% 5: a UAV that moved unpredictably is assumed to stay where it was last seen
-%    (its moves are exactly those the observations force);
-% 4: as many pictures as possible at the base by the last step ground so far
-%    (last(S); the Python side grounds steps only as far as needed, up to the
-%    horizon, and extends the grounding when no plan reaches the goal within it);
-% 3/2: the mission's objectives, length and staleness (objective/2 gives the
-%    order; the planner's pending/unfinished count them step by step);
-% 1: among equally good plans, the one with the fewest moves of its own.
-#minimize{ 1@5,V,t : wild_move(V,t-1), planning }.
-#minimize{ 1@P+1,t : unfinished(t), objective(length,P), planning }.
-#minimize{ 1@P+1,T,t : pending(T,t), objective(staleness,P), planning }.
-#minimize{ 1@1,M,t : me(U), o(move(U,M),t-1), planning }.
+% compute_plan's locating call: the others' locations now are those of a model
+% in which the UAVs that moved unpredictably made as few moves as the
+% observations allow (each stays where it was last seen, as far as the
+% observations say). Priority 5, the only objective of that call.
+#minimize{ 1@5,V,t : wild_move(V,t-1), locating }.
 
 % ---------------------------------------------------------------------------
 #program observed(s).

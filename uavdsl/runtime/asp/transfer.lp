@@ -22,12 +22,12 @@
 % the base, so compute_plan keeps the agent (or sends it back) in contact with
 % the base until the base has the picture; every new loss is a new surprise,
 % explained and planned around in turn. And compute_plan is pessimistic about
-% long links: at the steps ahead of now (ahead(S), switched on by reasoning.py
-% while planning), the agent expects the pictures it holds not to reach the
-% base while it stands at a lossy_spot(L) -- a location whose link to the base
-% loses half its messages or more (written by reasoning.py). So a plan that
-% must still deliver moves closer to the base first. The reality checks never
-% switch ahead/1 on: what the agent observes is judged by the paper's domain.
+% long links: ahead of now, the agent expects the pictures it holds not to
+% reach the base while it stands at a lossy_spot(L) -- a location whose link to
+% the base loses half its messages or more (written by reasoning.py). So a
+% plan that must still deliver moves closer to the base first. That rule is
+% replan.lp's, the program compute_plan runs on: the reality checks here judge
+% what the agent observes by the paper's domain.
 
 #program base.
 
@@ -48,17 +48,13 @@ transfer_node(U) :- me(U).
 % The effect: the sharing of pictures.lp does not give N the picture at t.
 withheld(N,T,t) :- o(lost_transfer(N,T),t-1).
 
-% Planning ahead: from a lossy spot, the agent's pictures do not reach the base.
-#external ahead(t).
-#defined lossy_spot/1.
-withheld(B,T,t) :- ahead(t), base(B), me(U), h(at(U,L),t), lossy_spot(L), h(has(U,T),t).
-
 % Custody (as in delay-tolerant networking): a picture handed to another node
 % over an unreliable network may never have arrived, so the agent does not
 % count on others to deliver the pictures it holds. When it asks whether the
-% goal is achieved, and when it plans, then at every step after it last saw
-% the base's pictures (custody(S), switched on by reasoning.py) the base gets
-% the agent's pictures only while the agent itself is in contact with it.
+% goal is achieved, and when it reads the state it plans from (locating), then
+% at every step after it last saw the base's pictures (custody(S), switched on
+% by reasoning.py) the base gets the agent's pictures only while the agent
+% itself is in contact with it; replan.lp applies the same rule ahead of now.
 % Without this, an agent that handed its last picture to a UAV whose transfer
 % failed would believe the mission done and stay where it is.
 #external custody(t).

@@ -1,0 +1,85 @@
+% replan.lp -- compute_plan (spec section 6): the agent's own moves from now
+% on, planned from the state it believes the world is in now, on top of the
+% planner's domain modules motion.lp, network.lp, pictures.lp and aware.lp.
+%
+% Why a program of its own: the history program (agent.lp) holds every UAV at
+% every step since 0, and while explaining, any UAV may be anywhere. Planning
+% on it made the solver search the whole history again for every new plan
+% (on 100 locations with 4 UAVs, 60% of a simulation's time). But once an
+% explanation is accepted the past is settled: the others follow the mission
+% plan, stopped (aborted) or stay where they were last seen (unpredictable),
+% nodes are down exactly as the explanation says, and the pictures everyone
+% holds follow. So reasoning.py reads that state at now from one model of the
+% history (the one with the fewest unpredictable moves, see agent.lp), and
+% this program starts there: step 0 is now, and only the agent's own moves are
+% choices.
+%
+% Instance facts, besides the compiler's static ones (no start/2 of the
+% mission; uavdsl.compile.compile_mission with starts=False), written by
+% uavdsl/runtime/reasoning.py:
+%   me(U)                 this agent's UAV;
+%   start(V,L)            where every UAV is now (h(at(V,L),0), motion.lp);
+%   h(down(N),0)          the radio nodes that are down now;
+%   h(has(N,T),0)         the pictures every node holds now;
+%   planned_move(V,M,S)   another UAV's move during step S from now: the rest
+%                         of the mission plan, none for a UAV that aborted or
+%                         moved unpredictably (it stays);
+%   blocked(L,M)          a neighbour pair the accepted explanation blocked
+%                         (o(block(L,M),S)), in both directions;
+%   lossy_network, lossy_spot(L)   as in transfer.lp.
+% Ground with base, then step(t) and check(t) for t = 1, 2, ...; last(t)
+% marks the last step ground (reasoning.py grounds further when no plan
+% delivers every picture within the steps ground so far).
+
+#program base.
+
+#defined planned_move/3.
+#defined blocked/2.
+#defined lossy_network/0.
+#defined lossy_spot/1.
+
+#show.
+#show received/2.
+
+#program step(t).
+
+% The others: o(move(V,M),S) as the mission plan says, from now on.
+o(move(V,M),t-1) :- planned_move(V,M,t-1).
+
+% The agent: at most one move per step, to a neighbour, never across a pair
+% found blocked (the future the explanation predicts: a blocked pair stays
+% blocked).
+{ o(move(U,M),t-1) : move_ok(U,M,t-1) } 1 :- me(U).
+:- me(U), o(move(U,M),t-1), h(at(U,L),t-1), blocked(L,M).
+
+#program check(t).
+
+#show h(at(U,L),t) : h(at(U,L),t), me(U).
+
+% Redundant (as in planning.lp): the agent stands at exactly one location at
+% each step, which lets the solver conclude "not there" everywhere else as
+% soon as it knows "here".
+:- me(U), not 1 { h(at(U,L),t) } 1.
+
+% The unreliable network (transfer.lp explains the two hooks): the agent is
+% pessimistic about long links and keeps custody of its pictures, so the base
+% gets them ahead of now only from a location close enough, and only while
+% the agent itself is in contact with it.
+withheld(B,T,t) :- lossy_network, t > 0, base(B), me(U), h(at(U,L),t), lossy_spot(L),
+                   h(has(U,T),t).
+withheld(B,T,t) :- lossy_network, t > 0, base(B), me(U), h(has(U,T),t),
+                   not h(in_contact(U,B),t).
+
+% ---------------------------------------------------------------------------
+% The objectives, lexicographic (higher priority first):
+% 4: as many pictures as possible at the base by the last step ground (last(S));
+% 3/2: the mission's objectives, length and staleness (objective/2 gives the
+%    order; pictures.lp's unfinished/pending count them step by step, and the
+%    steps before now, the same in every plan, are left out);
+% 1: among equally good plans, the one with the fewest moves of the agent's own.
+#external last(t).
+undelivered(T,t) :- last(t), target(T), not delivered(T,t).
+#minimize{ 1@4,T,t : undelivered(T,t) }.
+#minimize{ 1@P+1,t : unfinished(t), objective(length,P) }.
+#minimize{ 1@P+1,T,t : pending(T,t), objective(staleness,P) }.
+#minimize{ 1@1,M,t : me(U), o(move(U,M),t-1) }.
