@@ -29,6 +29,7 @@ differs), and ``bench/bench_agents.py`` measures what reuse saves.
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -198,6 +199,13 @@ def _steps(first: int, last: int) -> list[tuple[str, Sequence[clingo.Symbol]]]:
 
 
 _LOCATING = clingo.Function("locating")
+
+
+@functools.cache
+def _default_heuristic() -> str:
+    """clingo's default decision heuristic, restored after a locating call."""
+    probe = clingo.Control(list(_OPTIONS))  # held: its configuration dies with it
+    return str(probe.configuration.solver.heuristic)  # type: ignore[union-attr]
 
 
 def lookahead(mission: Mission) -> int:
@@ -490,6 +498,9 @@ class Reasoner:
             for sym in want:
                 ctl.assign_external(sym, True)
             ground = time.perf_counter() - t0
+        # agent.lp's #heuristic serves the locating call only.
+        heuristic = "Domain" if function == "locate" else _default_heuristic()
+        ctl.configuration.solver.heuristic = heuristic  # type: ignore[union-attr]
         return self._run(ctl, function, now, optimize, t0, ground, assumptions, record)
 
     def _run(
@@ -681,9 +692,10 @@ class Reasoner:
     def compute_plan(self, now: int) -> PlanOutcome | None:
         """The agent's own path from ``now`` on; ``None`` when no plan was found in time.
 
-        Two calls. ``locate`` finds the model of the history (with the accepted
-        explanation) in which the UAVs that moved unpredictably moved least, and
-        reads the state at ``now`` from it. ``compute_plan`` then optimizes, in
+        Two calls. ``locate`` finds a model of the history (with the accepted
+        explanation) in which the UAVs that moved unpredictably move only where
+        the observations force them to (agent.lp's domain heuristic), and reads
+        the state at ``now`` from it. ``compute_plan`` then optimizes, in
         a program of its own (``asp/replan.lp``) that starts from that state, the
         objectives of the agent's plan; core-guided optimization proves their
         bounds quickly. The others follow the mission plan, stay where they are
@@ -691,7 +703,7 @@ class Reasoner:
         within the steps ground so far, it grounds up to the lookahead and plans
         again; when none does by then, the plan delivers as many pictures as it can.
         """
-        located = self._solve("locate", now, self._externals(now, locating=True), optimize=True)
+        located = self._solve("locate", now, self._externals(now, locating=True), optimize=False)
         if not located.has_model:
             return None
         t0 = time.perf_counter()

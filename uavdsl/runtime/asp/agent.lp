@@ -17,8 +17,9 @@
 %   explaining(S)  exogenous actions at step S may be hypothesized (explain);
 %   accepted(E,S)  the agent's current explanation: E occurred at S;
 %   goal_check(S)  look for a model in which the base lacks a picture at S;
-%   locating       compute_plan's first call: the model with the fewest
-%                  unpredictable moves, whose state at now(S) is read back;
+%   locating       compute_plan's first call: a model in which the others
+%                  move only where the observations force it (a domain
+%                  heuristic), whose state at now(S) is read back;
 %   now(S)         S is the current step (the believed state is shown).
 % compute_plan itself runs on a program of its own, replan.lp, which starts
 % from that state.
@@ -104,6 +105,15 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 #external frozen(t-1).
 :- frozen(t-1), wild_move(V,t-1).
 
+% compute_plan's locating call (reasoning.py runs it with clingo's domain
+% heuristic): the solver decides first that the others did not move, so a UAV
+% that moved unpredictably moves in the model found only where the
+% observations force it, and stays where it was last seen otherwise. The state
+% at now is read from that first model. (Proving the fewest such moves with a
+% #minimize took minutes on 144 locations with three unpredictable UAVs, for
+% positions no observation tells apart.)
+#heuristic o(move(V,M),t-1) : move_ok(V,M,t-1), other(V), locating. [1,false]
+
 #program check(t).
 
 % The fluents shown, per step (in check(t), so that steps ground later show theirs).
@@ -127,18 +137,11 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 % ---------------------------------------------------------------------------
 % The diagnosis prefers fewer events, and a UAV that stopped over one that
 % moved unpredictably (weights: break 1, repair 1, aborted 1, block 1,
-% unpredictable 2). Priority 9 is above the locating objective (priority 5).
+% unpredictable 2).
 #minimize{ 1@9,break(N),t : o(break(N),t-1), explaining(t-1) }.
 #minimize{ 1@9,repair(N),t : o(repair(N),t-1), explaining(t-1) }.
 #minimize{ 1@9,aborted(V),t : o(aborted(V),t-1), explaining(t-1) }.
 #minimize{ 2@9,unpredictable(V),t : o(unpredictable(V),t-1), explaining(t-1) }.
-
-% ---------------------------------------------------------------------------
-% compute_plan's locating call: the others' locations now are those of a model
-% in which the UAVs that moved unpredictably made as few moves as the
-% observations allow (each stays where it was last seen, as far as the
-% observations say). Priority 5, the only objective of that call.
-#minimize{ 1@5,V,t : wild_move(V,t-1), locating }.
 
 % ---------------------------------------------------------------------------
 #program observed(s).

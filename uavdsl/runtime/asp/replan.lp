@@ -10,9 +10,9 @@
 % plan, stopped (aborted) or stay where they were last seen (unpredictable),
 % nodes are down exactly as the explanation says, and the pictures everyone
 % holds follow. So reasoning.py reads that state at now from one model of the
-% history (the one with the fewest unpredictable moves, see agent.lp), and
-% this program starts there: step 0 is now, and only the agent's own moves are
-% choices.
+% history (one in which the others move only where the observations force
+% them to, see agent.lp), and this program starts there: step 0 is now, and
+% only the agent's own moves are choices.
 %
 % Instance facts, besides the compiler's static ones (no start/2 of the
 % mission; uavdsl.compile.compile_mission with starts=False), written by
