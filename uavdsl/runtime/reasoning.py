@@ -280,9 +280,10 @@ class Reasoner:
         self.work = 0
         """The size of every program solved so far, summed (steps x UAVs x locations)."""
         self._cell = len(mission.uavs) * len(mission.locations)
+        self._static = compile_mission(mission, "aware", starts=False).facts
+        """The mission's facts without the UAVs' starts: both programs write their own."""
         self._base = self._instance(mission, uav, mission_plan)
         self._modules = (*strategy_modules("aware", planner=False), AGENT_MODULE, TRANSFER_MODULE)
-        self._static = compile_mission(mission, "aware", starts=False).facts
         self._replan_modules = (*strategy_modules("aware", planner=False), REPLAN_MODULE)
         self._mission_plan = {v: tuple(p) for v, p in mission_plan.items()}
         self._parts: list[tuple[str, str, str, int]] = []
@@ -316,7 +317,8 @@ class Reasoner:
 
     def _instance(self, mission: Mission, uav: str, plan: Mapping[str, Sequence[Point]]) -> str:
         lines = [
-            compile_mission(mission, "aware").facts,
+            self._static,
+            *(_fact("start", name_term(v), point_term(mission.position[v])) for v in mission.uavs),
             "% the agent's view",
             _fact("me", name_term(uav)),
         ]
