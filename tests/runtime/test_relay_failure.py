@@ -11,6 +11,7 @@ spec and find it in the plan, so that they test the story, not the naming.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import pytest
 
@@ -205,3 +206,13 @@ def test_the_story_happens_in_the_spec_s_order(story):
 def test_blind_execution_of_the_same_plan_fails():
     mission, plan = bundled("relay_failure")
     assert not simulate(mission, plan, replan=False).success
+
+
+def test_the_committed_replay_is_the_one_the_simulation_renders_today(story):
+    # docs/replay/relay_failure.html is what the README links to: regenerate it with
+    # `uavdsl render missions/relay_failure.mission --simulate -o docs/replay/relay_failure.html`
+    # whenever the planner or the agents change what happens.
+    from uavdsl.api import render_replay
+
+    committed = Path(__file__).resolve().parents[2] / "docs" / "replay" / "relay_failure.html"
+    assert render_replay(story.report) == committed.read_text("utf-8")
