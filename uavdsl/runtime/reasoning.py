@@ -282,6 +282,12 @@ class Reasoner:
         self._cell = len(mission.uavs) * len(mission.locations)
         self._static = compile_mission(mission, "aware", starts=False).facts
         """The mission's facts without the UAVs' starts: both programs write their own."""
+        self._lossy_facts = (
+            ["lossy_network.", *(_fact("lossy_spot", point_term(p)) for p in lossy_spots(mission))]
+            if _lossy(mission)
+            else []
+        )
+        """replan.lp's view of an unreliable network, computed once per agent."""
         self._base = self._instance(mission, uav, mission_plan)
         self._modules = (*strategy_modules("aware", planner=False), AGENT_MODULE, TRANSFER_MODULE)
         self._replan_modules = (*strategy_modules("aware", planner=False), REPLAN_MODULE)
@@ -325,7 +331,6 @@ class Reasoner:
         lines.append(_fact("horizon", _num(mission.horizon)))
         if _lossy(mission):
             lines.append("lossy_network.")  # transfer.lp: transfers may not complete
-            lines.extend(_fact("lossy_spot", point_term(p)) for p in lossy_spots(mission))
         for v in mission.uavs:
             if v == uav:
                 continue
@@ -786,7 +791,5 @@ class Reasoner:
         for a, b in sorted(self.blocked_pairs):
             lines.append(_fact("blocked", point_term(a), point_term(b)))
             lines.append(_fact("blocked", point_term(b), point_term(a)))
-        if _lossy(self.mission):
-            lines.append("lossy_network.")
-            lines.extend(_fact("lossy_spot", point_term(p)) for p in lossy_spots(self.mission))
+        lines.extend(self._lossy_facts)
         return "\n".join(lines) + "\n"
