@@ -61,3 +61,17 @@ def test_a_bad_choice_is_still_refused_without_pydantic(tmp_path: Path) -> None:
     result = CliRunner().invoke(app, ["validate", "--format", "xml", str(MISSION)])
     assert result.exit_code == 2
     assert "xml" in result.output
+
+
+def test_the_cli_runs_without_the_standalone_click_package() -> None:
+    """Typer vendors click; a fresh install has no ``click``, and the CLI must not need it."""
+    probe = "import sys; sys.modules['click'] = None\n" + PROBE + "print('EXIT', code)\n"
+    run = subprocess.run(
+        [sys.executable, "-c", probe, "validate", str(MISSION)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        check=False,
+    )
+    assert "EXIT 0" in run.stdout, run.stderr
+    assert "0 errors in 1 file" in run.stderr

@@ -12,11 +12,15 @@ import importlib
 import types
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any, Union, get_args, get_origin
+from typing import TYPE_CHECKING, Annotated, Any, Union, get_args, get_origin
 
-import click
 import typer
 from typer.core import TyperGroup
+
+if TYPE_CHECKING:
+    # Typer vendors its own click (``typer._click``); the separate ``click``
+    # package is not a dependency, and its classes are not Typer's.
+    from typer._click import Command, Parameter
 
 from uavdsl import __version__
 
@@ -49,7 +53,7 @@ class LazyGroup(TyperGroup):
             _plain_coercion(command)
             self.add_command(command, name)
 
-    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+    def get_command(self, ctx: typer.Context, cmd_name: str) -> Command | None:
         if cmd_name not in self.commands:
             declared = [m for m, names in _ENTRIES if cmd_name in names]
             undeclared = [m for m, names in _ENTRIES if not names]
@@ -59,7 +63,7 @@ class LazyGroup(TyperGroup):
                     break
         return self.commands.get(cmd_name)
 
-    def list_commands(self, ctx: click.Context) -> list[str]:
+    def list_commands(self, ctx: typer.Context) -> list[str]:
         ordered: list[str] = []
         for module, _ in _ENTRIES:
             self._load(module)
@@ -84,17 +88,17 @@ if _RuntimeParam is not None:
 
         convert: Any = None
 
-        def _coerce_value(self, value: Any, param: Any, ctx: click.Context) -> Any:
+        def _coerce_value(self, value: Any, param: Any, ctx: typer.Context) -> Any:
             try:
                 return self.convert(value)
             except (TypeError, ValueError) as exc:
-                raise click.BadParameter(str(exc), ctx=ctx, param=param) from None
+                raise typer.BadParameter(str(exc), ctx=ctx, param=param) from None
 
 else:  # pragma: no cover
     _PlainParam = None
 
 
-def _plain_coercion(command: click.Command) -> None:
+def _plain_coercion(command: Command) -> None:
     """Convert plain parameters (text, flags, paths, choices) without Typer's pydantic adapters.
 
     Typer coerces values through a pydantic ``TypeAdapter``, and importing
@@ -110,7 +114,7 @@ def _plain_coercion(command: click.Command) -> None:
         return
     own = command.get_params
 
-    def get_params(ctx: click.Context) -> list[click.Parameter]:
+    def get_params(ctx: typer.Context) -> list[Parameter]:
         params = own(ctx)
         for param in params:
             descriptor = getattr(param, "type_descriptor", None)
@@ -148,7 +152,7 @@ def _plain_converter(annotation: Any, info: Any) -> Any:
     return None
 
 
-def _module_of(command: click.Command) -> str | None:
+def _module_of(command: Command) -> str | None:
     callback: Any = getattr(command, "_uavdsl_module", None)
     if callback is not None:
         return callback
