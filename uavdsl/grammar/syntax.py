@@ -27,7 +27,6 @@ from __future__ import annotations
 import functools
 import re
 from collections.abc import Iterator
-from importlib import resources
 
 from lark import Lark, Token
 from lark.lark import PostLex
@@ -36,6 +35,7 @@ from lark.lexer import Lexer
 from uavdsl import limits
 from uavdsl.grammar.build import AstBuilder
 from uavdsl.grammar.lexer import MissionLexer
+from uavdsl.grammar.tables import grammar_text, load_parser
 
 __all__ = [
     "KEYWORDS",
@@ -196,24 +196,34 @@ def keyword_terminals(parser: Lark) -> dict[str, str]:
 
 @functools.cache
 def mission_parser() -> Lark:
-    """The compiled LALR parser (built on first use, then shared).
+    """The compiled LALR parser (loaded on first use, then shared).
+
+    It is loaded from the tables shipped with the package
+    (:mod:`uavdsl.grammar.tables`), or built from the grammar when they do not
+    match it.
 
     Its ``parse`` returns the statements (AST nodes, a description line still
     as :class:`~uavdsl.grammar.build.Description`), not a tree; the file name
     in their spans is ``parser.options.transformer.path``. Use
     :func:`uavdsl.grammar.parser.parse`, which sets it.
     """
-    return build_parser()
+    text = grammar_text()
+    postlex = _LinePostLexer()
+    parser = load_parser(text, MissionLexer, postlex, AstBuilder())
+    if parser is None:  # tables older than the grammar or another Lark: build them
+        return build_parser()
+    postlex.keywords = keyword_terminals(parser)
+    return parser
 
 
 def build_parser(lexer: str | type[Lexer] = MissionLexer) -> Lark:
-    """A new parser for the mission grammar (slow: use the cached :func:`mission_parser`).
+    """A new parser built from the mission grammar (slow: use the cached :func:`mission_parser`).
 
     ``lexer="contextual"`` builds the same parser on Lark's own contextual
     lexer, the reference :class:`~uavdsl.grammar.lexer.MissionLexer` is tested
     against.
     """
-    text = resources.files("uavdsl.grammar").joinpath("mission.lark").read_text("utf-8")
+    text = grammar_text()
     postlex = _LinePostLexer()
     parser = Lark(
         text,
