@@ -12,7 +12,7 @@ import yaml
 from typer.testing import CliRunner
 
 from tests.support.missions import BRIDGE_LINE
-from uavdsl.cli.app import app
+from uavdsl.cli.root import app
 from uavdsl.plan import Plan
 
 runner = CliRunner()

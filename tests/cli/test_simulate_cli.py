@@ -10,7 +10,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from uavdsl.cli.app import app
+from uavdsl.cli.root import app
 
 MISSIONS = Path(__file__).resolve().parents[2] / "missions"
 runner = CliRunner()

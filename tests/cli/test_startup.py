@@ -8,7 +8,8 @@ from pathlib import Path
 
 from typer.testing import CliRunner
 
-from uavdsl.cli.app import COMMAND_MODULES, _entry, app
+from uavdsl import __version__
+from uavdsl.cli.root import COMMAND_MODULES, _entry, app
 
 ROOT = Path(__file__).resolve().parents[2]
 MISSION = ROOT / "missions" / "relay_failure.mission"
@@ -23,7 +24,7 @@ except SystemExit as exc:
     code = exc.code
 heavy = sorted(m for m in ("uavdsl.cli.plan", "uavdsl.cli.render", "uavdsl.cli.simulate",
                "uavdsl.cli.check", "uavdsl.cli.lint", "clingo", "pydantic", "yaml",
-               "uavdsl.render", "lark") if m in sys.modules)
+               "uavdsl.render", "lark", "typer") if m in sys.modules)
 print("LOADED", ",".join(heavy))
 """
 
@@ -36,12 +37,20 @@ def _loaded(*args: str) -> set[str]:
     return set(filter(None, line.removeprefix("LOADED ").split(",")))
 
 
-def test_version_imports_no_command_and_no_front_end() -> None:
+def test_version_imports_no_command_no_front_end_and_not_typer() -> None:
     assert _loaded("--version") == set()
 
 
+def test_version_says_what_the_typer_option_says() -> None:
+    out = subprocess.run(
+        [sys.executable, "-m", "uavdsl", "--version"], capture_output=True, text=True, cwd=ROOT
+    )
+    assert out.returncode == 0
+    assert out.stdout == CliRunner().invoke(app, ["--version"]).output == f"uavdsl {__version__}\n"
+
+
 def test_validate_imports_its_own_module_only() -> None:
-    assert _loaded("validate", str(MISSION)) == {"uavdsl.cli.lint", "lark"}
+    assert _loaded("validate", str(MISSION)) == {"uavdsl.cli.lint", "lark", "typer"}
 
 
 def test_help_lists_every_command_in_registration_order() -> None:

@@ -8,7 +8,7 @@ import pytest
 from typer.testing import CliRunner
 
 from tests.support.evaluate_tasks import REASONING_LIMIT
-from uavdsl.cli.app import app
+from uavdsl.cli.root import app
 from uavdsl.evaluate.engines import run_inline
 from uavdsl.evaluate.evaluation import build_runs, evaluate, load_suite
 from uavdsl.evaluate.runs import RunSpec

@@ -15,7 +15,7 @@ import pytest
 from typer.testing import CliRunner
 
 from tests.support.evaluate_tasks import CRASH_SEED, LIMITS, always_crash, crash_on_seed
-from uavdsl.cli.app import app
+from uavdsl.cli.root import app
 from uavdsl.evaluate.engines import EngineError, run_dask, run_local
 from uavdsl.evaluate.evaluation import evaluate
 from uavdsl.evaluate.runs import RunSpec, without_timing

@@ -11,7 +11,7 @@ import pytest
 from typer.testing import CliRunner
 
 from tests.support.evaluate_tasks import LIMITS
-from uavdsl.cli.app import app
+from uavdsl.cli.root import app
 from uavdsl.evaluate.runs import FIELDS, TIMING_FIELDS, without_timing
 from uavdsl.evaluate.store import default_store_path
 from uavdsl.evaluate.summary import COUNTING_RULE

@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 
 from uavdsl.checks.lint import lint
 from uavdsl.checks.resolve import check
-from uavdsl.cli.app import app
+from uavdsl.cli.root import app
 from uavdsl.evaluate.generate import (
     RADIO_RANGE,
     RELAY_DENSITIES,

@@ -11,7 +11,7 @@ from typer.testing import CliRunner
 
 from tests.render.conftest import paper_mission_text, paper_trace_lines
 from tests.render.tracebuilder import trace_text
-from uavdsl.cli.app import app
+from uavdsl.cli.root import app
 from uavdsl.render import png
 
 TINY = """\

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 from typer.testing import CliRunner, Result
 
-from uavdsl.cli.app import app
+from uavdsl.cli.root import app
 
 SMALL = """\
 mission m

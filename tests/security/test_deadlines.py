@@ -18,7 +18,7 @@ import pytest
 from typer.testing import CliRunner
 
 from tests.support.missions import BRIDGE_LINE, line_mission, tiny_mission
-from uavdsl.cli.app import app
+from uavdsl.cli.root import app
 from uavdsl.solve import NoPlan, plan_mission, planner
 from uavdsl.solve.budget import Budget, Deadline
 

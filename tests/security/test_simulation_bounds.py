@@ -19,7 +19,7 @@ from typer.testing import CliRunner
 from tests.runtime.conftest import MISSIONS
 from uavdsl import limits
 from uavdsl.checks.api import load_checked
-from uavdsl.cli.app import app
+from uavdsl.cli.root import app
 from uavdsl.runtime.reasoning import lookahead
 from uavdsl.runtime.simulation import SimulationTooLarge, agent_cells, simulate
 from uavdsl.solve.planner import plan_mission

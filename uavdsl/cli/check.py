@@ -14,8 +14,8 @@ from typing import Annotated, Any
 
 import typer
 
-from uavdsl.cli.app import app
 from uavdsl.cli.common import CannotRun, exit_cannot_run, load_mission, load_plan
+from uavdsl.cli.root import app
 from uavdsl.plan import Metrics
 from uavdsl.world.check import PlanCheck, check_plan
 

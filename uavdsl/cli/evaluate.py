@@ -22,8 +22,8 @@ from typing import Annotated, Any
 import typer
 
 from uavdsl.cli import options
-from uavdsl.cli.app import app
 from uavdsl.cli.common import exit_cannot_run, render_diagnostics
+from uavdsl.cli.root import app
 
 __all__ = ["generate_command", "evaluate_command", "report_command", "parse_range"]
 

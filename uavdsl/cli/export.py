@@ -26,8 +26,8 @@ from typing import Annotated
 import typer
 
 from uavdsl.cli import options
-from uavdsl.cli.app import app
 from uavdsl.cli.common import CannotRun, exit_cannot_run, render_diagnostics, write_output
+from uavdsl.cli.root import app
 from uavdsl.diagnostics import Diagnostic, Span
 
 __all__ = ["export_command", "ExportFormat", "EndAction", "Firmware"]

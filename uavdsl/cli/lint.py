@@ -17,8 +17,8 @@ import typer
 
 from uavdsl.checks.api import Report, analyze
 from uavdsl.checks.formats import RENDERERS, escape_controls
-from uavdsl.cli.app import app
 from uavdsl.cli.common import OutputClosed
+from uavdsl.cli.root import app
 
 __all__ = ["OutputFormat", "validate", "lint", "exit_code", "summary"]
 

@@ -10,7 +10,7 @@ from typing import Annotated
 
 import typer
 
-from uavdsl.cli.app import app
+from uavdsl.cli.root import app
 
 __all__ = ["lsp"]
 

@@ -19,8 +19,8 @@ import typer
 import yaml
 
 from uavdsl.cli import options
-from uavdsl.cli.app import app
 from uavdsl.cli.common import CannotRun, check_output, exit_cannot_run, load_mission, write_output
+from uavdsl.cli.root import app
 from uavdsl.compile import STRATEGIES, compile_mission
 from uavdsl.model import Mission
 from uavdsl.plan import Metrics, Plan

@@ -18,8 +18,8 @@ from typing import Annotated
 import typer
 
 from uavdsl.cli import options
-from uavdsl.cli.app import app
 from uavdsl.cli.common import CannotRun, check_output, exit_cannot_run, write_output
+from uavdsl.cli.root import app
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.model import Mission
 from uavdsl.plan import Plan

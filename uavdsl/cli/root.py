@@ -24,7 +24,7 @@ if TYPE_CHECKING:
 
 from uavdsl import __version__
 
-__all__ = ["COMMAND_MODULES", "LazyGroup", "app", "main"]
+__all__ = ["COMMAND_MODULES", "LazyGroup", "app"]
 
 
 class LazyGroup(TyperGroup):
@@ -186,31 +186,6 @@ def _root(
     ] = False,
 ) -> None:
     """uavdsl: missions -> ASP -> plans -> simulated agents."""
-
-
-def main() -> None:
-    """The ``uavdsl`` script: the app, with a closed or full standard output as exit 2.
-
-    ``uavdsl ... | head`` or ``> /dev/full`` must not end in a traceback or a
-    message about a bug: the output stream is guarded (its ``OSError`` becomes
-    ``OutputClosed``), flushed before exit, and a failure is one line on stderr.
-    """
-    import os
-    import sys
-
-    from uavdsl.cli.streams import EXIT_CANNOT_RUN, OutputClosed, guarded
-
-    sys.stdout = guarded(sys.stdout)  # type: ignore[assignment]
-    try:
-        try:
-            app()
-        finally:
-            sys.stdout.flush()
-    except OutputClosed as exc:
-        # Nothing more can reach the reader; keep the interpreter's own final flush quiet.
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.__stdout__.fileno())
-        sys.stderr.write(f"uavdsl: error: cannot write the output: {exc}\n")
-        sys.exit(EXIT_CANNOT_RUN)
 
 
 # Sub-commands register themselves on `app` when their module is imported, one

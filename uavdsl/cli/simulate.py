@@ -16,7 +16,6 @@ import typer
 import yaml
 
 from uavdsl.cli import options
-from uavdsl.cli.app import app
 from uavdsl.cli.common import (
     CannotRun,
     check_output,
@@ -27,6 +26,7 @@ from uavdsl.cli.common import (
     write_output,
 )
 from uavdsl.cli.network_text import network_step_lines, network_summary_lines
+from uavdsl.cli.root import app
 from uavdsl.diagnostics import MissionError
 from uavdsl.plan import Metrics
 from uavdsl.runtime.report import SimulationReport, trace_lines

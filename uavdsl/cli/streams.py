@@ -1,6 +1,6 @@
 """Standard output that fails with one line, not a traceback.
 
-Kept free of heavy imports: :func:`uavdsl.cli.app.main` needs it before it
+Kept free of heavy imports: :func:`uavdsl.cli.main` needs it before it
 knows which command runs (``uavdsl --version`` must stay fast).
 """
 
@@ -17,7 +17,7 @@ class OutputClosed(Exception):
 
     Deliberately not an ``OSError``, so that neither Click's quiet exit on a
     broken pipe nor a command's handling of its own file errors takes it for
-    something else; :func:`uavdsl.cli.app.main` turns it into one line and exit 2.
+    something else; :func:`uavdsl.cli.main` turns it into one line and exit 2.
     """
 
     def __init__(self, error: OSError) -> None:
