@@ -725,16 +725,18 @@ class Reasoner:
         ctl.assign_external(last, True)
         self.work += (first + 1) * self._cell
         r = self._run(ctl, "compute_plan", now, True, t0, time.perf_counter() - t0)
+        steps = first
         reach = min(self.horizon, now + self.lookahead)
-        if self.bound < reach and not (r.has_model and _delivers_all(r, self.mission)):
-            # No plan reaches the goal within the steps ground so far: ground up to the
-            # lookahead (the plan's own promise may lie beyond the bound) and plan again.
+        if now + first < reach and not (r.has_model and _delivers_all(r, self.mission)):
+            # No plan reaches the goal within the steps ground so far: ground this
+            # program up to the lookahead and plan again. The history program is not
+            # extended with it: plan_holds grounds it as far as the plan adopted needs.
             t0 = time.perf_counter()
-            self.ensure(reach)
-            ctl.ground(_steps(first + 1, self.bound - now))
+            steps = reach - now
+            ctl.ground(_steps(first + 1, steps))
             ctl.assign_external(last, False)
-            ctl.assign_external(clingo.Function("last", [_num(self.bound - now)]), True)
-            self.work += (self.bound - now + 1) * self._cell
+            ctl.assign_external(clingo.Function("last", [_num(steps)]), True)
+            self.work += (steps + 1) * self._cell
             r = self._run(ctl, "compute_plan", now, True, t0, time.perf_counter() - t0)
         if not r.has_model:
             return None
@@ -749,7 +751,7 @@ class Reasoner:
                 at[now + symbol_int(sym.arguments[1])] = symbol_point(sym.arguments[0].arguments[1])
             elif sym.match("received", 2) and symbol_int(sym.arguments[1]) > 0:
                 received[symbol_name(sym.arguments[0])] = now + symbol_int(sym.arguments[1])
-        path = tuple(at[s] for s in range(now, self.bound + 1))
+        path = tuple(at[s] for s in range(now, now + steps + 1))
         # Trailing stays carry no information: the UAV stays where its path ends.
         end = len(path)
         while end > 1 and path[end - 1] == path[end - 2]:
