@@ -1,8 +1,11 @@
-"""Layers stay clean: the core never imports the CLI, and stages import only earlier ones."""
+"""Layers stay clean: the core never imports the CLI, stages import only earlier ones, and a
+module imported at start-up needs nothing the base install lacks."""
 
 from __future__ import annotations
 
 import ast
+import sys
+import tomllib
 from pathlib import Path
 
 import pytest
@@ -81,3 +84,37 @@ def test_core_never_imports_the_cli() -> None:
         and any(m.startswith("uavdsl.cli") for m in imported_modules(p))
     ]
     assert offenders == []
+
+
+# The distribution that provides each third-party module imported at module level.
+DISTRIBUTION = {"clingo": "clingo", "lark": "lark", "typer": "typer", "yaml": "pyyaml"}
+# Modules of an optional extra: imported only by code that says which extra to install.
+EXTRA_MODULES = {PACKAGE / "lsp" / "server.py": {"pygls", "lsprotocol"}}
+
+
+def top_level_imports(path: Path) -> set[str]:
+    """The top-level packages ``path`` imports when it is imported (not inside functions)."""
+    roots: set[str] = set()
+    for node in ast.parse(path.read_text(encoding="utf-8")).body:
+        if isinstance(node, ast.Import):
+            roots.update(alias.name.split(".")[0] for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            roots.add(node.module.split(".")[0])
+    return {r for r in roots if r != "uavdsl" and r not in sys.stdlib_module_names}
+
+
+def test_module_level_imports_are_base_dependencies() -> None:
+    """A fresh ``pip install .`` has the base dependencies only (the test extra pulls in more,
+    such as the standalone ``click`` that Typer does not need): no module may rely on those."""
+    project = tomllib.loads((PACKAGE.parent / "pyproject.toml").read_text(encoding="utf-8"))
+    base = {
+        d.split(">")[0].split("<")[0].split("=")[0].strip()
+        for d in project["project"]["dependencies"]
+    }
+    offenders = {}
+    for path in SOURCES:
+        allowed = EXTRA_MODULES.get(path, set())
+        for root in top_level_imports(path) - allowed:
+            if DISTRIBUTION.get(root) not in base:
+                offenders[str(path.relative_to(PACKAGE.parent))] = root
+    assert offenders == {}
