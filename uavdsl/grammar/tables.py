@@ -47,6 +47,7 @@ _CLASS_OPTIONS = ("lexer", "postlex", "transformer")
 
 
 def grammar_text() -> str:
+    """The text of ``mission.lark``, as installed."""
     return resources.files("uavdsl.grammar").joinpath("mission.lark").read_text("utf-8")
 
 
