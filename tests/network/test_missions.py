@@ -10,8 +10,11 @@ from functools import cache
 
 import pytest
 
+from tests.network.helpers import mission
 from tests.runtime.conftest import bundled
+from uavdsl.runtime.network import network_for
 from uavdsl.runtime.simulation import simulate
+from uavdsl.solve.planner import plan_mission
 
 
 @cache
@@ -85,3 +88,40 @@ def test_the_readme_command_shows_what_the_readme_says() -> None:
         f"{fifo.metrics.staleness})."
     )
     assert said in readme
+
+
+# A generated mission (generator seed 2026, no. 32 of the suite without failures,
+# `--network unreliable`) where both UAVs reach their targets in contact with the
+# base while the first transfers are lost.
+IN_CONTACT_WHILE_LOST = """mission in_contact_while_lost
+radio range 6
+move range 3
+horizon 19
+base hb at (0, 0)
+relay r1 at (4, 0)
+relay r2 at (5, 4)
+target t1 at (2, 12)
+target t2 at (5, 7)
+waypoints from (0, 0) to (12, 12) step 3
+uav u1 at hb
+uav u2 at hb
+network bandwidth 1
+network loss 0% to 30%
+picture size 3
+traffic r1 -> hb rate 1
+"""
+
+
+def test_a_new_plan_starts_from_what_the_base_was_seen_to_lack() -> None:
+    """At step 5 u1 stands at t1, in contact with the base, which it sees lacking both
+    pictures (the transfers were lost). Its new plan must not have the base receive them
+    at once by sharing in contact (the believed state is step 0 of replan.lp); when it
+    did, every plan looked equally good, no plan "reached the goal", and u1 stayed put."""
+    m = mission(IN_CONTACT_WHILE_LOST)
+    plan = plan_mission(m, "unaware").plan
+    report = simulate(m, plan, seed=1, network=network_for(m, 1, "unreliable"))
+    first = report.agents["u1"].plans[0]
+    assert first.step == 5
+    assert first.reaches_goal
+    assert first.path[1] != first.path[0]  # it moves on instead of staying at t1
+    assert not any("best effort" in note for _, note in report.agents["u1"].notes)

@@ -781,7 +781,7 @@ class Reasoner:
             if sym.match("h", 2) and sym.arguments[1] == step and sym.arguments[0].match("at", 2):
                 lines.append(_fact("start", *sym.arguments[0].arguments))
             elif sym.match("believed", 1):
-                lines.append(_fact("h", sym.arguments[0], _num(0)))
+                lines.append(f"{sym}.")
         for v, path in self._mission_plan.items():
             if v == self.uav or v in stays:
                 continue

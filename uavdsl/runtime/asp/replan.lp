@@ -19,8 +19,8 @@
 % uavdsl/runtime/reasoning.py:
 %   me(U)                 this agent's UAV;
 %   start(V,L)            where every UAV is now (h(at(V,L),0), motion.lp);
-%   h(down(N),0)          the radio nodes that are down now;
-%   h(has(N,T),0)         the pictures every node holds now;
+%   believed(down(N))     the radio nodes that are down now;
+%   believed(has(N,T))    the pictures every node holds now;
 %   planned_move(V,M,S)   another UAV's move during step S from now: the rest
 %                         of the mission plan, none for a UAV that aborted or
 %                         moved unpredictably (it stays);
@@ -33,6 +33,7 @@
 
 #program base.
 
+#defined believed/1.
 #defined planned_move/3.
 #defined blocked/2.
 #defined lossy_network/0.
@@ -40,6 +41,17 @@
 
 #show.
 #show received/2.
+
+% The state now: h(F,0) for every fluent F the agent believes holds now.
+h(F,0) :- believed(F).
+
+% Step 0 is the believed state, sharing included: the sharing of now already
+% happened in the history, and on the unreliable network some of it did not
+% complete (o(lost_transfer(N,T),S), transfer.lp). Without this, a UAV in
+% contact with the base would "deliver" at step 0 every picture the base was
+% just observed to lack, every plan would look equally good, and the agent
+% would stay where it is.
+withheld(N,T,0) :- node(N), target(T), not believed(has(N,T)).
 
 #program step(t).
 
