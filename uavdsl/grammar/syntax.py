@@ -3,8 +3,9 @@
 The grammar text lives in ``mission.lark`` (package data); Lark's LALR(1)
 analysis of it ships beside it as ``mission.tables``
 (:mod:`uavdsl.grammar.tables`), from which :func:`mission_parser` loads the
-parser once per process (it is cached). The parser runs in tree-less mode: the AST is built by the callbacks of
-:mod:`uavdsl.grammar.build` during the parse. Its lexer is
+parser once per process (it is cached). The parser runs in tree-less mode:
+the AST is built by the callbacks of :mod:`uavdsl.grammar.build` during the
+parse. Its lexer is
 :class:`~uavdsl.grammar.lexer.MissionLexer`, an equivalent of Lark's contextual
 lexer that takes about half its time per token. The post-lexer is where the
 language's line structure and lexical limits live, because they concern the
