@@ -171,20 +171,12 @@ def _tables_bytes() -> bytes:
 def main(argv: list[str] | None = None) -> int:
     """Write ``mission.tables`` for the grammar of this source tree (``--check``: compare only).
 
-    Lark numbers the parse table's states and tokens in the order of Python sets,
-    which depends on the hash seed, so the tables are always computed in a
-    process with ``PYTHONHASHSEED=0``: the same grammar gives the same bytes.
+    The bytes depend on the grammar and Lark's version only, not on the hash
+    seed (:func:`_canonical_table`, :func:`_unshared`).
     """
-    import os
-    import subprocess
     import sys
 
     args = sys.argv[1:] if argv is None else argv
-    if os.environ.get("PYTHONHASHSEED") != "0":
-        env = dict(os.environ, PYTHONHASHSEED="0")
-        return subprocess.run(
-            [sys.executable, "-m", "uavdsl.grammar.tables", *args], env=env
-        ).returncode
     path = Path(__file__).with_name(TABLES_FILE)
     blob = _tables_bytes()
     if "--check" in args:
