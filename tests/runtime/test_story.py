@@ -136,3 +136,47 @@ def test_a_failing_uav_is_its_radio():
         _event_text(m, {"kind": "fail", "subjects": ["u2", "u1"]}) == "the radios of u1 and u2 fail"
     )
     assert _event_text(m, {"kind": "repair", "subjects": ["r5"]}) == "relay r5 is repaired"
+
+
+def _waiting_story(third_has_event: bool = False) -> tuple[StoryLine, ...]:
+    """u2 stands still at steps 6-9, told at each one that hb lacks its picture, and
+    explains it by one more step of lost transfers each time."""
+    m = paper_mission()
+    u1 = [(0, 0), (3, 3), (6, 6), (9, 9), (12, 12), (12, 15), (12, 18), (12, 21), (12, 21)]
+    u2 = [(0, 0), (3, 3), (6, 6), (9, 9), (9, 12), (9, 12), (9, 12), (9, 12), (9, 12)]
+    agents = {
+        s: {
+            "u2": {
+                "unexpected": [f"obs(has(hb,t1),false,{s})"],
+                "explanation": ["lost_transfer(hb,t1)"] * (s - 5),
+                "replanned": True,
+                "plan": [[9, 12]],
+            }
+        }
+        for s in (6, 7, 8)
+    }
+    failures = {7: ["r5"]} if third_has_event else {}
+    lines = build_trace(m, {"u1": u1, "u2": u2}, steps=9, failures=failures, agents=agents)
+    return story(m, lines[0]["plan"], lines[1:-1])
+
+
+def test_an_agent_telling_the_same_again_is_folded_into_one_line():
+    lines = _waiting_story()
+    told = [line for line in lines if line.who == "u2"]
+    assert [line.kind for line in told] == ["unexpected", "explanation", "replanned", "repeated"]
+    assert told[1].text == "u2 explains it by lost_transfer(hb,t1)"
+    repeated = told[-1]
+    assert (repeated.step, repeated.last) == (7, 8)
+    # The latest span of the lost transfers is the one told.
+    assert repeated.text == (
+        "u2, steps 7-8, again at every step: learns that hb lacks t1; "
+        "explains it by lost_transfer(hb,t1) at 3 steps; replans: stays at r5"
+    )
+    assert not [line for line in lines if line.kind == "step" and line.step in (7, 8)]
+
+
+def test_a_step_with_news_of_its_own_is_told_in_full():
+    lines = _waiting_story(third_has_event=True)
+    at7 = [line.kind for line in lines if line.step == 7]
+    assert "event" in at7 and "explanation" in at7
+    assert [line.kind for line in lines if line.who == "u2"].count("explanation") == 2

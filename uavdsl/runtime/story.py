@@ -7,7 +7,11 @@ between UAVs and delivered to the base, and, for every agent, what it noticed
 (in words: "u2 lost contact with hb and r1-r7"), how it explained it (its
 hypotheses in canonical sorted order), its new plan in one line ("back to r4's
 range, then to t3") and its notes. Steps at which none of that happens are
-folded into one line ("steps 11-30: u3 holds at (6, 9)").
+folded into one line ("steps 11-30: u3 holds at (6, 9)"), and so are steps at
+which an agent only tells again what it told the step before (the same
+surprise, the same explanation but for how many steps its lost transfers
+span, the same new plan: a UAV waiting for a transfer that keeps failing): one
+``repeated`` line then says it once, with its steps.
 
 The command line and the replay page only format these lines, so both tell
 the same story in the same words. The story is a pure function of its input:
@@ -51,9 +55,9 @@ class StoryLine:
     quiet steps, else equal to ``step``); ``who`` is a UAV's name or ``"world"``;
     ``kind`` says what the line tells (``quiet``, ``step``, ``event``, ``refused``,
     ``take``, ``handover``, ``delivery``, ``noticed``, ``replanned``, ``note``,
-    ``stopped``, ``lost-link``, ``done``); ``text`` is the sentence. ``details`` are what ``-v``
-    adds: the raw observations ``obs(...)`` of a ``noticed`` line, the full path of
-    a ``replanned`` line.
+    ``stopped``, ``lost-link``, ``done``, ``repeated``); ``text`` is the sentence.
+    ``details`` are what ``-v`` adds: the raw observations ``obs(...)`` of a
+    ``noticed`` line, the full path of a ``replanned`` line.
     """
 
     step: int
@@ -595,6 +599,32 @@ def _quiet(
     return StoryLine(step, "quiet", "world", ", ".join(parts), last=end)
 
 
+_SPAN = re.compile(r" at \d+ steps")
+_REPEATABLE = frozenset({"unexpected", "explanation", "replanned"})
+
+
+def _signature(block: Sequence[StoryLine]) -> tuple[tuple[str, str], ...] | None:
+    """What an agent's lines at a step say, but for the spans of recurring hypotheses;
+    ``None`` when they tell more than a surprise, its explanation and a new plan."""
+    if not block or any(line.kind not in _REPEATABLE for line in block):
+        return None
+    return tuple((line.kind, _SPAN.sub("", line.text)) for line in block)
+
+
+def _repeated(uav: str, first: int, last: int, block: Sequence[StoryLine]) -> StoryLine:
+    """One line for steps ``first``..``last`` at which ``uav`` told ``block`` again."""
+    said = "; ".join(line.text.removeprefix(uav + " ") for line in block)
+    details = tuple(d for line in block for d in line.details)
+    return StoryLine(
+        first,
+        "repeated",
+        uav,
+        f"{uav}, steps {first}-{last}, again at every step: {said}",
+        last=last,
+        details=details,
+    )
+
+
 def story(
     mission: Mission,
     plan: Mapping[str, Sequence[Point]],
@@ -622,9 +652,21 @@ def story(
     prev: Mapping[str, Any] | None = None
     beliefs: dict[str, list[str]] = {}
     noticed: dict[str, frozenset[str]] = {}
+    told: dict[str, tuple[int, tuple[tuple[str, str], ...] | None]] = {}
+    """Each agent's last step with lines, and their signature."""
+    repeats: dict[str, tuple[int, int, list[StoryLine]]] = {}
+    """Agents telling the same again, over the current quiet run: first, last step, lines."""
+
+    def flush() -> None:
+        out.append(_quiet(mission, run, run_before))
+        for u in sorted(repeats, key=mission.uavs.index):
+            out.append(_repeated(u, *repeats[u]))
+        repeats.clear()
+
     for rec in steps:
         step = rec["step"]
         lines: list[StoryLine] = []
+        blocks: dict[str, list[StoryLine]] = {}
         for ev in rec.get("events", []):
             lines.append(StoryLine(step, "event", "world", _event_text(mission, ev)))
         for u in rec.get("refused", []):
@@ -640,6 +682,7 @@ def story(
         done: list[StoryLine] = []
         for u in sorted(rec.get("agents", {}), key=mission.uavs.index):
             a = rec["agents"][u]
+            told_before = len(lines)
             unexpected = list(a.get("unexpected", []))
             explanation = a.get("explanation")
             if explanation is not None:
@@ -664,6 +707,28 @@ def story(
                 )
             for n in notes:
                 (done if n.kind == "done" else lines).append(n)
+            if len(lines) > told_before:
+                blocks[u] = lines[told_before:]
+        world = [line for line in lines if line.who == "world"] + stopped.get(step, []) + done
+        signatures = {u: _signature(block) for u, block in blocks.items()}
+        again = (
+            bool(blocks)
+            and not world
+            and all(
+                sig is not None and told.get(u) == (step - 1, sig) for u, sig in signatures.items()
+            )
+        )
+        told.update({u: (step, sig) for u, sig in signatures.items()})
+        if again:
+            # Told the step before, word for word: fold it into the quiet run.
+            for u, block in blocks.items():
+                first = repeats[u][0] if u in repeats else step
+                repeats[u] = (first, step, block)
+            if not run:
+                run_before = prev
+            run.append(rec)
+            prev = rec
+            continue
         lines.extend(stopped.get(step, []))
         if len(done) > 1:
             who = _and([n.who for n in done])
@@ -678,7 +743,7 @@ def story(
         lines.extend(done)
         if lines:
             if run:
-                out.append(_quiet(mission, run, run_before))
+                flush()
                 run = []
             out.append(StoryLine(step, "step", "world", _positions(mission, rec)))
             out.extend(lines)
@@ -688,7 +753,7 @@ def story(
             run.append(rec)
         prev = rec
     if run:
-        out.append(_quiet(mission, run, run_before))
+        flush()
     return tuple(out)
 
 
