@@ -720,15 +720,11 @@ def story(
         )
         told.update({u: (step, sig) for u, sig in signatures.items()})
         if again:
-            # Told the step before, word for word: fold it into the quiet run.
+            # Told the step before, word for word: the step joins the quiet run.
             for u, block in blocks.items():
                 first = repeats[u][0] if u in repeats else step
                 repeats[u] = (first, step, block)
-            if not run:
-                run_before = prev
-            run.append(rec)
-            prev = rec
-            continue
+            lines = []
         lines.extend(stopped.get(step, []))
         if len(done) > 1:
             who = _and([n.who for n in done])
