@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import pickle
 import subprocess
 import sys
@@ -24,7 +25,7 @@ def _load(text: str, blob: bytes | None = None) -> lark.Lark | None:
 
 
 def _shipped_lark_version() -> str:
-    document = tables._LiteralUnpickler(__import__("io").BytesIO(SHIPPED.read_bytes())).load()
+    document = tables._LiteralUnpickler(io.BytesIO(SHIPPED.read_bytes())).load()
     return document["fingerprint"].split(":")[1]
 
 
