@@ -17,7 +17,7 @@ from tests.solve.test_optimality import MISSIONS, assert_checked
 from tests.support.exhaustive import best_metrics
 from uavdsl.compile import STRATEGIES
 from uavdsl.plan import Plan
-from uavdsl.solve import plan_mission, planner
+from uavdsl.solve import greedy, plan_mission, planner
 from uavdsl.solve.greedy import greedy_plan
 from uavdsl.world import check_plan, evaluate
 
@@ -80,11 +80,31 @@ def test_guided_search_keeps_the_exhaustive_optimum(
     assert_checked(mission, result.plan)
 
 
+def test_a_bridge_shortens_the_greedy_plan() -> None:
+    # line_relay (aware): the tours alone take 6 steps; with one UAV parked at
+    # the edge of the relays' range as a bridge, the greedy plan is the optimum.
+    mission = replace(MISSIONS["line_relay"], objectives=LENGTH_FIRST)
+    bridged = greedy_plan(mission, "aware")
+    assert bridged is not None and bridged.length == 5
+    assert (bridged.length, bridged.staleness) == best_metrics(
+        mission, model="aware", objectives=LENGTH_FIRST
+    )
+    assert evaluate(mission, bridged.paths, "aware").metrics.length == 5
+
+
+@pytest.fixture
+def tours_only(monkeypatch: pytest.MonkeyPatch) -> None:
+    """The greedy plan without bridges: a first plan above the optimum, to guide from."""
+    monkeypatch.setattr(greedy, "_bridged", lambda *args, **kwargs: [])
+
+
+@pytest.mark.usefixtures("tours_only")
 def test_the_guided_path_runs_and_stays_deterministic(forced_probe: list[int]) -> None:
     # line_relay (aware): the bound is 4, the greedy tour takes 6 steps, the
     # optimum 5. The probe gives up at horizon 4, the guided solve finds a plan
     # at 6, then the search goes on and proves the shorter optimum at 5.
     mission = replace(MISSIONS["line_relay"], objectives=LENGTH_FIRST)
+    assert greedy_plan(mission, "aware").length == 6  # type: ignore[union-attr]
     first = plan_mission(mission, "aware")
     assert forced_probe == [6]
     assert first.plan.metrics.length == 5 and first.plan.optimal
@@ -93,6 +113,7 @@ def test_the_guided_path_runs_and_stays_deterministic(forced_probe: list[int]) -
     assert check_plan(mission, first.plan).valid
 
 
+@pytest.mark.usefixtures("tours_only")
 def test_guided_path_under_a_time_limit_still_proves_the_optimum(forced_probe: list[int]) -> None:
     # Same mission with a generous time limit: the guided solve takes the
     # deadline branch (improve for a share of the time left, or finish first).

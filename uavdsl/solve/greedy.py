@@ -8,10 +8,20 @@ including the way back), each UAV flies its tour along shortest paths (BFS over
 ``mission.neighbours``) and then back to where its pictures reach the base
 (strategy ``aware``: the nearest location in contact with the base's fixed
 network; ``unaware``: the base's location; ``optimistic``: nowhere, a picture
-arrives when taken). The plan is measured by the world model
-(:func:`uavdsl.world.evaluate`), so its metrics are exact. It is a first
-answer and a guide for the solver (:mod:`uavdsl.solve.planner`), never a claim
-of optimality.
+arrives when taken).
+
+Under ``aware`` with two UAVs or more, a second construction makes one UAV a
+*bridge*: it flies to a location at the edge of the base's network and stays
+there, so that every location within its radio range is in contact with the
+base too, and the other UAVs tour the targets and fly back into that larger
+area. This is the paper's point (a UAV as a radio relay for the others); on
+the bench's generated missions it shortens the first plan by up to 4 steps
+(docs/performance.md).
+
+Every plan is measured by the world model (:func:`uavdsl.world.evaluate`), so
+its metrics are exact, and the best one is returned. It is a first answer and
+a guide for the solver (:mod:`uavdsl.solve.planner`), never a claim of
+optimality.
 """
 
 from __future__ import annotations
@@ -19,7 +29,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from uavdsl.model import Mission, Point
+from uavdsl.model import Mission, Point, pairs_within
 
 __all__ = ["GreedyPlan", "greedy_plan"]
 
@@ -39,7 +49,6 @@ def greedy_plan(mission: Mission, strategy: str = "aware") -> GreedyPlan | None:
     Deterministic: ties are broken by declaration order and sorted coordinates.
     """
     from uavdsl.checks.lint import base_contact_locations, earliest_arrival
-    from uavdsl.world import evaluate
 
     if not mission.uavs or not mission.targets:
         return None
@@ -51,63 +60,146 @@ def greedy_plan(mission: Mission, strategy: str = "aware") -> GreedyPlan | None:
         home = None
     if home is not None and not home:
         return None
-    neighbours = mission.neighbours
     sites = sorted({mission.position[t] for t in mission.targets})
     starts = {u: mission.position[u] for u in mission.uavs}
     trees = {p: earliest_arrival(mission, [p]) for p in sorted({*sites, *starts.values()})}
     to_home = earliest_arrival(mission, sorted(home)) if home is not None else None
-    best: GreedyPlan | None = None
+    candidates: list[dict[str, tuple[Point, ...]]] = []
     for weight in (1, 2, 0):
-        tours = _assign(mission, sites, starts, trees, to_home, weight)
-        if tours is None:
-            continue
-        paths = _fly(neighbours, starts, tours, trees, to_home)
-        horizon_paths = {u: p[: mission.horizon + 1] for u, p in paths.items()}
-        metrics = evaluate(mission, horizon_paths, strategy).metrics
-        if metrics.length is None:
-            continue
-        length = metrics.length
-        candidate = GreedyPlan(
-            paths=_order_twins(mission, {u: _pad(p, length) for u, p in horizon_paths.items()}),
-            length=length,
-            staleness=metrics.staleness or 0,
-        )
-        if best is None or (candidate.length, candidate.staleness) < (best.length, best.staleness):
+        assigned = _assign(mission.uavs, sites, starts, trees, _back(sites, to_home), weight)
+        if assigned is not None:
+            candidates.append(_fly(mission.neighbours, starts, assigned[0], trees, to_home))
+    if strategy == "aware" and home is not None and to_home is not None and len(mission.uavs) > 1:
+        candidates += _bridged(mission, home, to_home, sites, starts, trees)
+    best: GreedyPlan | None = None
+    for paths in candidates:
+        candidate = _measured(mission, paths, strategy)
+        if candidate is not None and (
+            best is None or (candidate.length, candidate.staleness) < (best.length, best.staleness)
+        ):
             best = candidate
     return best
 
 
-def _assign(
+_BRIDGES_MEASURED = 12
+"""Bridge placements measured by the world model, the best by their estimated makespan.
+
+The estimate (the tours' finish times, the bridge's arrival) ignores when the
+bridge arrives relative to the others and what they share on the way, so a
+few are measured exactly. On the bench's generated missions (25 to 900
+locations) the best of 12 is the best of all placements, measured one by one;
+the best of 6 missed it once (144 locations: 23 steps against 22)."""
+
+
+def _bridged(
     mission: Mission,
+    home: frozenset[Point],
+    to_home: Mapping[Point, int],
     sites: list[Point],
     starts: Mapping[str, Point],
     trees: Mapping[Point, dict[Point, int]],
-    to_home: dict[Point, int] | None,
+) -> list[dict[str, tuple[Point, ...]]]:
+    """Plans in which one UAV parks at the edge of the base's network as a radio bridge.
+
+    A UAV standing at a location in contact with the base puts every location
+    within its radio range in contact too. Each placement at the edge of the
+    base's network (a location some of whose radio neighbours are outside it)
+    is tried with each UAV as the bridge (one per start: UAVs starting together
+    are interchangeable); the others' tours end in the larger area.
+    """
+    from uavdsl.checks.lint import earliest_arrival
+
+    locations = sorted(mission.locations)
+    radio: dict[Point, set[Point]] = {p: {p} for p in locations}
+    for i, j in pairs_within(locations, mission.radio_range):
+        radio[locations[i]].add(locations[j])
+        radio[locations[j]].add(locations[i])
+    parks = [p for p in sorted(home) if not radio[p] <= home]
+    bridges = list({starts[u]: u for u in mission.uavs}.values())
+    estimated: list[tuple[tuple[int, int, int, Point], str, Point, dict[str, list[Point]]]] = []
+    for bridge in bridges:
+        others = [u for u in mission.uavs if u != bridge]
+        to_bridge = earliest_arrival(mission, [starts[bridge]])
+        for park in parks:
+            if park not in to_bridge:
+                continue
+            # Steps from each site back into the larger area (a site's tree gives
+            # its distance to every location), without a search per placement.
+            back = {}
+            for site in sites:
+                steps = [trees[site][q] for q in radio[park] if q in trees[site]]
+                back[site] = min([*steps, to_home.get(site, _FAR)])
+            for weight in (1, 2, 0):
+                assigned = _assign(others, sites, starts, trees, back, weight)
+                if assigned is None:
+                    continue
+                tours, makespan = assigned
+                key = (max(makespan, to_bridge[park]), weight, mission.uavs.index(bridge), park)
+                estimated.append((key, bridge, park, tours))
+    estimated.sort(key=lambda e: e[0])
+    plans = []
+    for _, bridge, park, tours in estimated[:_BRIDGES_MEASURED]:
+        to_area = earliest_arrival(mission, sorted(home | radio[park]))
+        paths = _fly(mission.neighbours, starts, tours, trees, to_area)
+        paths[bridge] = _descend(
+            mission.neighbours, [starts[bridge]], earliest_arrival(mission, [park])
+        )
+        plans.append({u: paths[u] for u in mission.uavs})
+    return plans
+
+
+def _measured(
+    mission: Mission, paths: Mapping[str, tuple[Point, ...]], strategy: str
+) -> GreedyPlan | None:
+    """The plan cut at the horizon and measured by the world model; ``None`` if it fails."""
+    from uavdsl.world import evaluate
+
+    horizon_paths = {u: p[: mission.horizon + 1] for u, p in paths.items()}
+    metrics = evaluate(mission, horizon_paths, strategy).metrics
+    if metrics.length is None:
+        return None
+    length = metrics.length
+    return GreedyPlan(
+        paths=_order_twins(mission, {u: _pad(p, length) for u, p in horizon_paths.items()}),
+        length=length,
+        staleness=metrics.staleness or 0,
+    )
+
+
+def _assign(
+    uavs: Sequence[str],
+    sites: list[Point],
+    starts: Mapping[str, Point],
+    trees: Mapping[Point, dict[Point, int]],
+    back: Mapping[Point, int],
     weight: int,
-) -> dict[str, list[Point]] | None:
-    """Cheapest insertion at tour ends: minimize (makespan, weight * added steps)."""
-    tours: dict[str, list[Point]] = {u: [] for u in mission.uavs}
-    time = {u: 0 for u in mission.uavs}
+) -> tuple[dict[str, list[Point]], int] | None:
+    """Cheapest insertion at tour ends: minimize (makespan, weight * added steps).
+
+    ``back`` gives the steps from each site to where its picture reaches the
+    base. Returns the tours of ``uavs`` and their makespan (the last finish,
+    the way back included), or ``None`` when some site is out of every UAV's
+    reach.
+    """
+    tours: dict[str, list[Point]] = {u: [] for u in uavs}
+    time = {u: 0 for u in uavs}
     left = list(sites)
 
-    def back(p: Point) -> int:
-        return 0 if to_home is None else to_home.get(p, 10**6)
-
     def finish(u: str) -> int:
-        end = tours[u][-1] if tours[u] else starts[u]
-        return time[u] + (back(end) if tours[u] else 0)
+        return time[u] + back[tours[u][-1]] if tours[u] else 0
 
     while left:
         choice = None
+        finished = {u: finish(u) for u in uavs}
         for site in left:
-            for u in mission.uavs:
+            for rank, u in enumerate(uavs):
                 end = tours[u][-1] if tours[u] else starts[u]
                 d = trees[end].get(site) if end in trees else None
                 if d is None:
                     continue
-                done = time[u] + d + back(site)
-                span = max([done] + [finish(v) for v in mission.uavs if v != u])
-                key = (span, weight * d + done, mission.uavs.index(u), site)
+                done = time[u] + d + back[site]
+                span = max([done] + [finished[v] for v in uavs if v != u])
+                key = (span, weight * d + done, rank, site)
                 if choice is None or key < choice[0]:
                     choice = (key, u, site, d)
         if choice is None:
@@ -116,7 +208,16 @@ def _assign(
         tours[u].append(site)
         time[u] += d
         left.remove(site)
-    return tours
+    return tours, max(finish(u) for u in uavs)
+
+
+_FAR = 10**6
+"""Steps back from a site whose pictures can never reach the base: the tour is never chosen."""
+
+
+def _back(sites: Sequence[Point], to_home: Mapping[Point, int] | None) -> dict[Point, int]:
+    """Steps from each site to where its picture reaches the base (0: when it is taken)."""
+    return {p: 0 if to_home is None else to_home.get(p, _FAR) for p in sites}
 
 
 def _fly(
@@ -131,18 +232,25 @@ def _fly(
     for u, tour in tours.items():
         path = [starts[u]]
         for site in tour:
-            dist = trees[site]
-            while path[-1] != site:
-                here = path[-1]
-                path.append(min(q for q in neighbours[here] if dist.get(q, -1) == dist[here] - 1))
+            path = list(_descend(neighbours, path, trees[site]))
         if to_home is not None and tour:
-            while to_home.get(path[-1], 0) > 0:
-                here = path[-1]
-                path.append(
-                    min(q for q in neighbours[here] if to_home.get(q, -1) == to_home[here] - 1)
-                )
+            path = list(_descend(neighbours, path, to_home))
         paths[u] = tuple(path)
     return paths
+
+
+def _descend(
+    neighbours: Mapping[Point, Sequence[Point]], path: list[Point], dist: Mapping[Point, int]
+) -> tuple[Point, ...]:
+    """``path`` continued down ``dist`` (steps to some goal) until it stands on a goal.
+
+    Each step goes to the smallest neighbour one step closer: deterministic.
+    """
+    path = list(path)
+    while dist.get(path[-1], 0) > 0:
+        here = path[-1]
+        path.append(min(q for q in neighbours[here] if dist.get(q, -1) == dist[here] - 1))
+    return tuple(path)
 
 
 def _order_twins(
