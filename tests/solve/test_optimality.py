@@ -154,6 +154,30 @@ def test_planner_matches_exhaustive_on_random_tiny_missions(
     assert_checked(mission, result.plan)
 
 
+def test_a_better_first_level_is_found_when_the_second_cannot_improve() -> None:
+    # Staleness first, one UAV, no sharing (unaware): the shortest plan (3
+    # steps) has staleness 3; flying t0 home before fetching t1 takes 4 steps
+    # for staleness 2. The driver then asks the solver for "better than 3/3";
+    # clasp's branch-and-bound used to read that bound's second level (length
+    # at most 2, below the 3 steps every plan has) as unsatisfiable, and 3/3
+    # was reported proven (planning.lp, the scored external).
+    mission = tiny_mission(
+        targets={"t0": (0, 1), "t1": (0, 2)},
+        uavs={"u0": (0, 0)},
+        relays={},
+        locations=[(0, 1), (0, 2), (1, 0)],
+        radio_range=1,
+        move_range=2,
+        horizon=5,
+        objectives=("staleness", "length"),
+    )
+    assert best_metrics(mission, model="unaware") == (2, 4)
+    result = plan_mission(mission, "unaware")
+    assert (result.plan.metrics.staleness, result.plan.metrics.length) == (2, 4)
+    assert result.plan.optimal
+    assert_checked(mission, result.plan)
+
+
 # The anytime path: the proof search gives up at once (no conflicts), so the
 # greedy plan and the neighbourhood search run first, under budgets that stop
 # them at every stage. Whatever comes back is a real plan, never better than

@@ -19,6 +19,20 @@
 % the objectives with it off, then improves it for a bounded effort only.
 #external tie_break_on. [true]
 
+% Every term of the two objectives is conditioned on scored, an external that
+% is always true. Why: the driver asks for "better than the best plan so far"
+% with an initial bound (clingo's --opt-mode=opt,<bound>), and clasp's
+% branch-and-bound misreads such a bound on a level whose cost has a part
+% fixed before the search (here unfinished(t) for t < length_bound, forced
+% by the redundant constraint below): a bound below that part on a lower
+% level made the search unsatisfiable even where a higher level could still
+% improve (staleness first, best 3/3: "staleness at most 3, and length at
+% most 2 if equal" refused the plan of staleness 2 and length 4, so a plan
+% that was not optimal was reported proven). Behind an external no term is
+% fixed in advance, and the bound reads lexicographically, as intended
+% (tests/solve/test_optimality.py has the case).
+#external scored. [true]
+
 #show.
 #show taken/2.
 #show received/2.
@@ -84,8 +98,8 @@ together(U,V,t) :- together(U,V,t-1), h(at(U,L),t), h(at(V,L),t).
 % The objectives, lexicographic by priority (the higher priority first):
 % total staleness = number of (target, step) pending, length = number of
 % unfinished steps.
-#minimize{ 1@P,T,t : pending(T,t), objective(staleness,P) }.
-#minimize{ 1@P,t : unfinished(t), objective(length,P) }.
+#minimize{ 1@P,T,t : pending(T,t), objective(staleness,P), scored }.
+#minimize{ 1@P,t : unfinished(t), objective(length,P), scored }.
 
 % Tie-break (priority 0, below both objectives, so it never changes them):
 % among plans equally good on length and staleness, prefer the one whose UAVs
