@@ -129,6 +129,8 @@ def _bridged(
             for site in sites:
                 steps = [trees[site][q] for q in radio[park] if q in trees[site]]
                 back[site] = min([*steps, to_home.get(site, _FAR)])
+            if all(back[site] == to_home.get(site, _FAR) for site in sites):
+                continue  # no picture gets home sooner: only a UAV fewer for the tours
             for weight in (1, 2, 0):
                 assigned = _assign(others, sites, starts, trees, back, weight)
                 if assigned is None:
@@ -190,7 +192,11 @@ def _assign(
 
     while left:
         choice = None
-        finished = {u: finish(u) for u in uavs}
+        # The others' latest finish, for each UAV: the latest overall, or the
+        # second latest for the UAV that finishes last.
+        ranked = sorted(((finish(u), i) for i, u in enumerate(uavs)), reverse=True)
+        latest, last = ranked[0]
+        runner_up = ranked[1][0] if len(ranked) > 1 else 0
         for site in left:
             for rank, u in enumerate(uavs):
                 end = tours[u][-1] if tours[u] else starts[u]
@@ -198,7 +204,7 @@ def _assign(
                 if d is None:
                     continue
                 done = time[u] + d + back[site]
-                span = max([done] + [finished[v] for v in uavs if v != u])
+                span = max(done, runner_up if rank == last else latest)
                 key = (span, weight * d + done, rank, site)
                 if choice is None or key < choice[0]:
                     choice = (key, u, site, d)
