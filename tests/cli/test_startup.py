@@ -53,6 +53,28 @@ def test_validate_imports_its_own_module_only() -> None:
     assert _loaded("validate", str(MISSION)) == {"uavdsl.cli.lint", "lark", "typer"}
 
 
+# Loaded only for a file with errors (errors.py words a syntax error).
+NOT_FOR_A_VALID_FILE = ("uavdsl.grammar.errors",)
+
+
+def test_validate_of_a_valid_file_loads_no_error_wording() -> None:
+    """Run with ``-S`` (the interpreter's path, without the site hooks, which may import
+    anything), so that only uavdsl decides."""
+    probe = (
+        f"import sys; sys.path[:] = {[p for p in sys.path if p]!r}\n"
+        + PROBE
+        + f"print('ALSO', sorted(m for m in {NOT_FOR_A_VALID_FILE!r} if m in sys.modules))\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-S", "-c", probe, "validate", str(MISSION)],
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        check=False,
+    )
+    assert "ALSO []" in out.stdout, out.stdout + out.stderr
+
+
 def test_help_lists_every_command_in_registration_order() -> None:
     result = CliRunner().invoke(app, ["--help"])
     assert result.exit_code == 0, result.output

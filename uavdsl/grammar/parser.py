@@ -18,7 +18,6 @@ from lark import Token, UnexpectedCharacters, UnexpectedInput
 from uavdsl.diagnostics import Diagnostic, MissionError, Span
 from uavdsl.grammar import ast
 from uavdsl.grammar.build import Description
-from uavdsl.grammar.errors import statement_bounds, syntax_diagnostic
 from uavdsl.grammar.syntax import TokenProblem, mission_parser
 
 __all__ = ["MAX_SYNTAX_ERRORS", "parse", "token_span"]
@@ -56,6 +55,10 @@ def parse(text: str, path: str) -> ast.MissionFile:
             statements = failure
             break
         error, offset = failure
+        # Only a file with a syntax error needs the wording of errors.py (its
+        # regular expressions and tables cost more than parsing a whole file).
+        from uavdsl.grammar.errors import statement_bounds, syntax_diagnostic
+
         if isinstance(error, TokenProblem):
             diagnostics.append(
                 Diagnostic(
