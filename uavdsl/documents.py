@@ -27,7 +27,6 @@ located ``E901``/``E903`` diagnostics.
 
 from __future__ import annotations
 
-import json
 import os
 import re
 import stat
@@ -133,6 +132,8 @@ def _too_deep() -> str:
 
 def parse_json(text: str) -> Any:
     """One JSON value, nesting at most :data:`~uavdsl.limits.MAX_DOCUMENT_DEPTH` deep."""
+    import json  # imported here: reading a mission file, the common case, needs no JSON
+
     if _may_be_too_deep(text):
         _locate_too_deep(text)
     try:

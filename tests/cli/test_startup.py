@@ -53,11 +53,12 @@ def test_validate_imports_its_own_module_only() -> None:
     assert _loaded("validate", str(MISSION)) == {"uavdsl.cli.lint", "lark", "typer"}
 
 
-# Loaded only for a file with errors (errors.py words a syntax error).
-NOT_FOR_A_VALID_FILE = ("uavdsl.grammar.errors",)
+# Loaded only for a file with errors (errors.py words a syntax error), or by the JSON
+# and SARIF outputs (json).
+NOT_FOR_A_VALID_FILE = ("uavdsl.grammar.errors", "json")
 
 
-def test_validate_of_a_valid_file_loads_no_error_wording() -> None:
+def test_validate_of_a_valid_file_loads_no_error_wording_and_no_json() -> None:
     """Run with ``-S`` (the interpreter's path, without the site hooks, which may import
     anything), so that only uavdsl decides."""
     probe = (

@@ -21,7 +21,6 @@ Formats:
 
 from __future__ import annotations
 
-import json as _json
 import os
 import re
 import unicodedata
@@ -259,6 +258,8 @@ def json(diagnostics: Iterable[Diagnostic], sources: Mapping[str, str] | None = 
         }
         for d in _ordered(diagnostics)
     ]
+    import json as _json  # only the JSON and SARIF outputs need it, not the text one
+
     return _json.dumps(items, indent=2, ensure_ascii=False) + "\n"
 
 
@@ -378,6 +379,8 @@ def sarif(diagnostics: Iterable[Diagnostic], sources: Mapping[str, str] | None =
             }
         ],
     }
+    import json as _json
+
     return _json.dumps(log, indent=2, ensure_ascii=False) + "\n"
 
 
