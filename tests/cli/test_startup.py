@@ -53,14 +53,14 @@ def test_validate_imports_its_own_module_only() -> None:
     assert _loaded("validate", str(MISSION)) == {"uavdsl.cli.lint", "lark", "typer"}
 
 
-# Loaded only for a file with errors (errors.py words a syntax error), or by the JSON
-# and SARIF outputs (json).
-NOT_FOR_A_VALID_FILE = ("uavdsl.grammar.errors", "json")
+# Loaded by a file with errors (errors.py words a syntax error), by the JSON and SARIF
+# outputs (json), or by nothing at all since the grammar is read through pkgutil.
+NOT_FOR_A_VALID_FILE = ("uavdsl.grammar.errors", "json", "importlib.resources", "zipfile")
 
 
-def test_validate_of_a_valid_file_loads_no_error_wording_and_no_json() -> None:
-    """Run with ``-S`` (the interpreter's path, without the site hooks, which may import
-    anything), so that only uavdsl decides."""
+def test_validate_of_a_valid_file_loads_no_error_wording_json_or_resources() -> None:
+    """Run with ``-S`` (the interpreter's path, without the site hooks: a ``.pth`` of some
+    environments, certifi's, imports importlib.resources), so that only uavdsl decides."""
     probe = (
         f"import sys; sys.path[:] = {[p for p in sys.path if p]!r}\n"
         + PROBE

@@ -25,7 +25,7 @@ from __future__ import annotations
 import hashlib
 import io
 import pickle
-from importlib import resources
+import pkgutil
 from pathlib import Path
 from typing import Any
 
@@ -46,9 +46,22 @@ _CLASS_OPTIONS = ("lexer", "postlex", "transformer")
 """Lark options that hold objects, not data: given again at load time."""
 
 
+def _package_file(name: str) -> bytes:
+    """The bytes of a data file of :mod:`uavdsl.grammar`, as installed (directory or zip).
+
+    Read through the package's loader (:func:`pkgutil.get_data`, which Lark
+    imports anyway) rather than :mod:`importlib.resources`: importing that (and
+    the :mod:`zipfile` it brings) cost every command 5-10 ms at start-up.
+    """
+    data = pkgutil.get_data("uavdsl.grammar", name)
+    if data is None:  # pragma: no cover - a loader that cannot read data files
+        raise FileNotFoundError(f"uavdsl.grammar has no readable {name}")
+    return data
+
+
 def grammar_text() -> str:
-    """The text of ``mission.lark``, as installed."""
-    return resources.files("uavdsl.grammar").joinpath("mission.lark").read_text("utf-8")
+    """The text of ``mission.lark``, as installed (newlines read as text mode reads them)."""
+    return io.TextIOWrapper(io.BytesIO(_package_file("mission.lark")), encoding="utf-8").read()
 
 
 def fingerprint(text: str) -> str:
@@ -149,7 +162,7 @@ def load_parser(
     """
     try:
         if blob is None:
-            blob = resources.files("uavdsl.grammar").joinpath(TABLES_FILE).read_bytes()
+            blob = _package_file(TABLES_FILE)
         document = _LiteralUnpickler(io.BytesIO(blob)).load()
         if not isinstance(document, dict) or document.get("fingerprint") != fingerprint(text):
             return None
