@@ -12,6 +12,12 @@ what a user has: fewer site packages than a development environment);
 ``--against REV`` also runs the tree of commit REV (a temporary git worktree,
 on ``PYTHONPATH``), for a before/after measured in one run. Writes
 bench/results/startup.json.
+
+Each tree's bytecode is compiled (``compileall``, by the measured interpreter)
+before the rounds, as ``pip install`` does for a user: without it a fresh
+worktree, or any run under ``PYTHONDONTWRITEBYTECODE=1``, would compile every
+module from source in every process (about 70 ms more for ``uavdsl validate``,
+min of 15 rounds) and differently in each tree.
 """
 
 from __future__ import annotations
@@ -45,6 +51,13 @@ def cpu_seconds(python: str, args: list[str], tree: Path) -> float:
     return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
 
 
+def compile_bytecode(python: str, tree: Path) -> None:
+    """Write the ``.pyc`` files of ``tree``'s package, so that no round compiles source."""
+    subprocess.run(
+        [python, "-m", "compileall", "-q", str(tree / "uavdsl")], check=True, capture_output=True
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=7)
@@ -65,6 +78,8 @@ def main() -> None:
         trees = {args.against: worktree, "this tree": ROOT}
     samples: dict[tuple[str, str], list[float]] = {(t, c): [] for t in trees for c in COMMANDS}
     try:
+        for tree in trees.values():
+            compile_bytecode(args.python, tree)
         for _ in range(args.rounds):
             for tree_name, tree in trees.items():
                 for name, command in COMMANDS.items():
