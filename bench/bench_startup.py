@@ -3,7 +3,9 @@
 Every command is a fresh process (``python -m uavdsl ...``); its CPU time
 (user + system, from ``resource.getrusage`` of the children) is the figure,
 steadier than wall clock on a shared machine. Rounds alternate the commands
-(and the trees, with ``--against``) so that a busy moment hits all of them.
+(and the trees, with ``--against``) so that a busy moment hits all of them;
+with ``--against`` the median of the round-by-round differences is reported
+too, which a change of a few milliseconds needs on a busy machine.
 
     python bench/bench_startup.py [--rounds N] [--python PATH] [--against REV]
 
@@ -80,8 +82,11 @@ def main() -> None:
     try:
         for tree in trees.values():
             compile_bytecode(args.python, tree)
-        for _ in range(args.rounds):
-            for tree_name, tree in trees.items():
+        for number in range(args.rounds):
+            # Every other round the other tree goes first, so that neither always
+            # follows the other's process.
+            order = list(trees.items()) if number % 2 == 0 else list(reversed(trees.items()))
+            for tree_name, tree in order:
                 for name, command in COMMANDS.items():
                     samples[tree_name, name].append(cpu_seconds(args.python, command, tree))
     finally:
@@ -108,11 +113,38 @@ def main() -> None:
         print(
             f"| {tree_name} | {name} | {row['median']:.3f} | {row['min']:.3f} | {row['max']:.3f} |"
         )
+    document: dict[str, object] = {"python": args.python, "rounds": args.rounds, "rows": rows}
+    if args.against:
+        document["paired"] = paired_differences(samples, args.against)
     out = ROOT / "bench" / "results" / "startup.json"
-    out.write_text(
-        json.dumps({"python": args.python, "rounds": args.rounds, "rows": rows}, indent=2) + "\n"
-    )
+    out.write_text(json.dumps(document, indent=2) + "\n")
     print(f"wrote {out.relative_to(ROOT)}")
+
+
+def paired_differences(
+    samples: dict[tuple[str, str], list[float]], against: str
+) -> list[dict[str, object]]:
+    """Per command, this tree minus ``against`` round by round: steadier than two medians.
+
+    A busy moment slows both trees of a round alike, so the median of the
+    differences shows a change of a few milliseconds that the spread of
+    either tree's own figures hides.
+    """
+    rows: list[dict[str, object]] = []
+    print(f"| command | this tree - {against}: median difference | rounds this tree was faster |")
+    print("|---|---:|---:|")
+    for name in COMMANDS:
+        mine, theirs = samples["this tree", name], samples[against, name]
+        diffs = [a - b for a, b in zip(mine, theirs, strict=True)]
+        row = {
+            "command": name,
+            "median_difference": round(statistics.median(diffs), 3),
+            "faster_rounds": sum(d < 0 for d in diffs),
+            "rounds": len(diffs),
+        }
+        rows.append(row)
+        print(f"| {name} | {row['median_difference']:+.3f} | {row['faster_rounds']}/{len(diffs)} |")
+    return rows
 
 
 if __name__ == "__main__":
