@@ -12,9 +12,10 @@ budget or the wall-clock safety net stopped. Rows:
 - the scale family (``SCALE``): missions shaped like the paper's at 64-144
   locations with 3-4 UAVs (``bench_planner.generated_mission``: relays grown
   from the base, targets spread beyond them), the farther half of the relays
-  failing at step 6, the greedy plan as the mission plan (so the bench measures
-  the agents, not the planner). The ratio of each row's time to the paper
-  mission's is printed beside it.
+  failing at step 6, the greedy plan of the target tours alone as the mission
+  plan (so the bench measures the agents, not the planner, on a workload that
+  does not change with the planner). The ratio of each row's time to the
+  paper mission's is printed beside it.
 
 ``--budgets`` instead simulates every bundled mission and prints, per reasoning
 function, the largest number of conflicts a call needed: the measurement behind
@@ -66,7 +67,9 @@ def scale_mission(spec: Instance) -> tuple[Mission, Plan]:
     """A generated mission whose farther half of relays fails at step 6, and its greedy plan."""
     static = generated_mission(spec)
     far = static.relays[len(static.relays) // 2 :]
-    greedy = greedy_plan(static, "aware")
+    # The tours-only greedy plan: the family's workload stays what it was when the
+    # greedy plan gained its bridge construction (docs/performance.md, "Agents").
+    greedy = greedy_plan(static, "aware", bridges=False)
     assert greedy is not None, spec.label
     metrics = evaluate(static, greedy.paths, "aware").metrics
     plan = Plan(static.name, "aware", False, greedy.paths, metrics)

@@ -41,7 +41,11 @@ VARIANTS = ("tours", "bridged")
 
 @contextmanager
 def _variant(name: str) -> Iterator[None]:
-    """``tours``: the construction without bridges (as before it had them); ``bridged``: as is."""
+    """The planner's own greedy plan without bridges (``tours``) or as it is (``bridged``).
+
+    ``plan_mission`` builds its greedy plan itself, so the option is switched
+    where it is made.
+    """
     original = greedy._bridged
     if name == "tours":
         greedy._bridged = lambda *args, **kwargs: []
@@ -52,20 +56,20 @@ def _variant(name: str) -> Iterator[None]:
 
 
 def _measure(mission: Mission, variant: str, budget: int | None) -> dict[str, object]:
-    with _variant(variant):
-        t0 = time.perf_counter()
-        first = greedy.greedy_plan(mission, "aware")
-        row: dict[str, object] = {
-            "greedy_seconds": round(time.perf_counter() - t0, 3),
-            "greedy": None if first is None else [first.length, first.staleness],
-        }
-        if budget is not None:
-            c0 = time.process_time()
+    t0 = time.perf_counter()
+    first = greedy.greedy_plan(mission, "aware", bridges=variant == "bridged")
+    row: dict[str, object] = {
+        "greedy_seconds": round(time.perf_counter() - t0, 3),
+        "greedy": None if first is None else [first.length, first.staleness],
+    }
+    if budget is not None:
+        c0 = time.process_time()
+        with _variant(variant):
             result = plan_mission(mission, "aware", budget=budget)
-            row["planned"] = [result.plan.metrics.length, result.plan.metrics.staleness]
-            row["optimal"] = result.plan.optimal
-            row["lower_bound"] = result.stats.length_lower_bound
-            row["cpu_seconds"] = round(time.process_time() - c0, 1)
+        row["planned"] = [result.plan.metrics.length, result.plan.metrics.staleness]
+        row["optimal"] = result.plan.optimal
+        row["lower_bound"] = result.stats.length_lower_bound
+        row["cpu_seconds"] = round(time.process_time() - c0, 1)
     return row
 
 

@@ -84,6 +84,8 @@ def test_a_bridge_shortens_the_greedy_plan() -> None:
     # line_relay (aware): the tours alone take 6 steps; with one UAV parked at
     # the edge of the relays' range as a bridge, the greedy plan is the optimum.
     mission = replace(MISSIONS["line_relay"], objectives=LENGTH_FIRST)
+    tours = greedy_plan(mission, "aware", bridges=False)
+    assert tours is not None and tours.length == 6
     bridged = greedy_plan(mission, "aware")
     assert bridged is not None and bridged.length == 5
     assert (bridged.length, bridged.staleness) == best_metrics(

@@ -43,10 +43,14 @@ class GreedyPlan:
     staleness: int
 
 
-def greedy_plan(mission: Mission, strategy: str = "aware") -> GreedyPlan | None:
+def greedy_plan(
+    mission: Mission, strategy: str = "aware", *, bridges: bool = True
+) -> GreedyPlan | None:
     """The best of a few greedy constructions, or ``None`` when none reaches the goal.
 
-    Deterministic: ties are broken by declaration order and sorted coordinates.
+    ``bridges=False`` leaves out the bridge construction (the plans of the
+    tours alone: what benchmarks that need a fixed workload pin). Deterministic:
+    ties are broken by declaration order and sorted coordinates.
     """
     from uavdsl.checks.lint import base_contact_locations, earliest_arrival
 
@@ -69,7 +73,8 @@ def greedy_plan(mission: Mission, strategy: str = "aware") -> GreedyPlan | None:
         assigned = _assign(mission.uavs, sites, starts, trees, _back(sites, to_home), weight)
         if assigned is not None:
             candidates.append(_fly(mission.neighbours, starts, assigned[0], trees, to_home))
-    if strategy == "aware" and home is not None and to_home is not None and len(mission.uavs) > 1:
+    several = len(mission.uavs) > 1
+    if bridges and several and strategy == "aware" and home is not None and to_home is not None:
         candidates += _bridged(mission, home, to_home, sites, starts, trees)
     best: GreedyPlan | None = None
     for paths in candidates:
