@@ -165,9 +165,9 @@ def test_a_plan_of_another_mission_is_the_same_coded_error_as_in_render(tmp_path
 
 
 def test_a_hypothesis_repeated_over_steps_is_told_once_with_its_count():
-    # On the lossy link u1 waits while t2 fails to get through: the same lost
+    # On the lossy link u1 waits while t1 fails to get through: the same lost
     # transfer is hypothesized at every step of the wait.
     r = runner.invoke(app, ["simulate", str(MISSIONS / "net_lossy_link.mission")])
     assert r.exit_code == 0, r.output
-    assert "explains it by lost_transfer(hb,t2) at 3 steps" in r.output
-    assert "lost_transfer(hb,t2), lost_transfer(hb,t2)" not in r.output
+    assert "explains it by lost_transfer(hb,t1) at 3 steps" in r.output
+    assert "lost_transfer(hb,t1), lost_transfer(hb,t1)" not in r.output

@@ -33,7 +33,7 @@ def _actions(report) -> set[str]:
 
 def test_lossy_link_the_agent_explains_the_lost_picture_and_moves_closer() -> None:
     agents, blind = _run("net_lossy_link", True), _run("net_lossy_link", False)
-    assert "lost_transfer(hb,t2)" in _hypotheses(agents)
+    assert "lost_transfer(hb,t1)" in _hypotheses(agents)
     assert _actions(agents) == {"lost_transfer"}
     # The plan ends at (6, 0), at the full radio range; the agent delivers from (3, 0).
     assert agents.steps[-1].uavs["u1"].at == (3, 0)

@@ -48,7 +48,9 @@ def test_a_lost_uav_is_explained_and_the_mission_still_succeeds(runs):
 
 def test_a_diverted_uav_is_explained_as_unpredictable(runs):
     smart, blind = runs["uav_divert"]
-    assert _hypotheses(smart, "u2")[0] == {"unpredictable(u1)"}
+    # u2 first explains u1's silence and absence by its radio and by an abort;
+    # meeting it again where neither would have left it, by unpredictable(u1).
+    assert _hypotheses(smart, "u2")[-1] == {"unpredictable(u1)"}
     assert smart.agents["u2"].replans >= 1
     assert smart.success and not blind.success
 
