@@ -3,13 +3,17 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
 from tests.support.missions import line_mission, tiny_mission
+from uavdsl.checks.api import load_checked
 from uavdsl.solve import NoPlan, Progress, plan_mission, planner
 from uavdsl.solve.budget import Deadline
 from uavdsl.world import check_plan
+
+BUNDLED = Path(__file__).resolve().parents[2] / "missions"
 
 
 def _paper(**overrides):
@@ -36,6 +40,28 @@ def test_same_mission_gives_the_same_plan_byte_for_byte() -> None:
     assert json.dumps(first.to_dict(), sort_keys=True) == json.dumps(
         second.to_dict(), sort_keys=True
     )
+
+
+class _SlowClock:
+    """A clock on which every reading is a second after the previous one."""
+
+    def __init__(self) -> None:
+        self.now = 0.0
+
+    def perf_counter(self) -> float:
+        self.now += 1.0
+        return self.now
+
+
+def test_a_slow_machine_gets_the_same_plan(monkeypatch: pytest.MonkeyPatch) -> None:
+    # Without a time limit, how long grounding takes must not steer anything:
+    # the order in which horizons are ground numbers the solver's variables,
+    # and a clock-driven switch to one horizon per ground call once gave
+    # relay_failure another plan on a loaded machine.
+    mission = load_checked(str(BUNDLED / "relay_failure.mission"))
+    expected = plan_mission(mission, "aware").plan.to_dict()
+    monkeypatch.setattr(planner, "time", _SlowClock())
+    assert plan_mission(mission, "aware").plan.to_dict() == expected
 
 
 def test_paper_mission_plan_is_optimal_and_checks() -> None:

@@ -71,8 +71,14 @@ __all__ = [
 _GROUND_CHUNK = 4
 """Horizons ground per call when several are (the deadline is checked in between)."""
 
-_SLOW_GROUND = 0.2
-"""Seconds of one ground call past which the driver grounds one horizon per call."""
+_LARGE_CHUNK_ATOMS = 10_000
+"""Atoms one ground call may add before the driver grounds one horizon per call.
+
+About 0.2 s of grounding on the shared machine. A count, not a time: the
+order in which horizons are ground numbers the solver's variables, which
+steers its search, so a switch that depended on the clock (as it once did)
+gave a loaded machine other plans, even under the same conflict budget
+(relay_failure among them)."""
 
 SOLVER_OPTIONS = ("--opt-mode=opt", "--parallel-mode=1", "--seed=1", "--warn=none")
 """The fixed clingo configuration: same input, same plan."""
@@ -373,9 +379,9 @@ class _Search:
                     return False
                 last = min(self.ground_to + self.chunk, horizon)
                 parts = [p for t in range(self.ground_to + 1, last + 1) for p in _step_parts(t)]
-                c0 = time.perf_counter()
+                atoms = len(self.ctl.symbolic_atoms)
                 self.ctl.ground(parts)
-                if time.perf_counter() - c0 > _SLOW_GROUND:
+                if len(self.ctl.symbolic_atoms) - atoms > _LARGE_CHUNK_ATOMS:
                     # One ground call cannot be interrupted: on large programs,
                     # one horizon per call, so the deadline is checked often.
                     # (Only the granularity changes, never what is ground.)
