@@ -120,9 +120,9 @@ def _bridged(
         radio[locations[i]].add(locations[j])
         radio[locations[j]].add(locations[i])
     parks = [p for p in sorted(home) if not radio[p] <= home]
-    bridges = list({starts[u]: u for u in mission.uavs}.values())
+    bridge_uavs = list({starts[u]: u for u in mission.uavs}.values())
     estimated: list[tuple[tuple[int, int, int, Point], str, Point, dict[str, list[Point]]]] = []
-    for bridge in bridges:
+    for bridge in bridge_uavs:
         others = [u for u in mission.uavs if u != bridge]
         to_bridge = earliest_arrival(mission, [starts[bridge]])
         for park in parks:
