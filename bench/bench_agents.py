@@ -21,9 +21,11 @@ budget or the wall-clock safety net stopped. Rows:
 function, the largest number of conflicts a call needed: the measurement behind
 ``uavdsl.runtime.reasoning.CONFLICT_BUDGET``.
 
-    python bench/bench_agents.py [--quick] [--budgets]
+    python bench/bench_agents.py [--quick] [--budgets] [--jobs N]
 
-``--quick`` runs only the first scale instance. Writes bench/results/agents.json
+``--quick`` runs only the first scale instance. ``--jobs`` is how many agents
+reason at the same time (default: one per core); the first scale instance also
+runs with one, and the ratio of the two wall times is printed. Writes bench/results/agents.json
 (or bench/results/agent-budgets.json).
 """
 
@@ -48,7 +50,7 @@ from uavdsl.checks.api import load_checked  # noqa: E402
 from uavdsl.model import Event, Mission  # noqa: E402
 from uavdsl.plan import Plan  # noqa: E402
 from uavdsl.runtime.reasoning import CONFLICT_BUDGET  # noqa: E402
-from uavdsl.runtime.simulation import simulate  # noqa: E402
+from uavdsl.runtime.simulation import available_cores, simulate  # noqa: E402
 from uavdsl.solve.greedy import greedy_plan  # noqa: E402
 from uavdsl.solve.planner import plan_mission  # noqa: E402
 from uavdsl.world import evaluate  # noqa: E402
@@ -82,9 +84,11 @@ def _percentile(values: list[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, round(q * (len(ordered) - 1)))]
 
 
-def _run(label: str, mission: Mission, plan: Plan, reuse: bool = True) -> dict[str, object]:
+def _run(
+    label: str, mission: Mission, plan: Plan, reuse: bool = True, jobs: int | None = None
+) -> dict[str, object]:
     t0, c0 = time.perf_counter(), time.process_time()
-    report = simulate(mission, plan, reuse=reuse)
+    report = simulate(mission, plan, reuse=reuse, jobs=jobs)
     total, cpu = time.perf_counter() - t0, time.process_time() - c0
     calls = [c for a in report.agents.values() for c in a.calls]
     replans = [c.seconds for c in calls if c.function in ("explain", "compute_plan")] or [0.0]
@@ -94,6 +98,7 @@ def _run(label: str, mission: Mission, plan: Plan, reuse: bool = True) -> dict[s
         "locations": len(mission.locations),
         "uavs": len(mission.uavs),
         "reuse": reuse,
+        "jobs": min(available_cores() if jobs is None else jobs, len(mission.uavs)),
         "simulation_s": round(total, 3),
         "cpu_s": round(cpu, 3),
         "success": report.success,
@@ -117,6 +122,7 @@ KEYS = [
     "locations",
     "uavs",
     "reuse",
+    "jobs",
     "simulation_s",
     "cpu_s",
     "calls",
@@ -155,26 +161,40 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="only the first scale instance")
     parser.add_argument("--budgets", action="store_true", help="conflicts per call, bundled")
+    parser.add_argument(
+        "--jobs", type=int, default=None, help="agents reasoning at once (default: cores)"
+    )
     args = parser.parse_args()
     if args.budgets:
         budgets()
         return
     mission = load_checked(ROOT / "missions" / "relay_failure.mission")
     plan = plan_mission(mission, "aware").plan
-    reuse = _run("relay_failure", mission, plan, True)
-    scratch = _run("relay_failure", mission, plan, False)
+    reuse = _run("relay_failure", mission, plan, True, args.jobs)
+    scratch = _run("relay_failure", mission, plan, False, args.jobs)
     rows = [reuse, scratch]
-    for spec in SCALE[:1] if args.quick else SCALE:
-        rows.append(_run(spec.label, *scale_mission(spec)))
+    for i, spec in enumerate(SCALE[:1] if args.quick else SCALE):
+        instance = scale_mission(spec)
+        rows.append(_run(spec.label, *instance, jobs=args.jobs))
+        if i == 0:  # the same mission with the agents taking turns: what the threads save
+            rows.append(_run(spec.label, *instance, jobs=1))
     print(" | ".join(KEYS) + " | cpu vs paper")
     for r in rows:
         ratio = round(float(r["cpu_s"]) / float(reuse["cpu_s"]), 2)
         print(" | ".join(str(r[k]) for k in KEYS) + f" | {ratio}x")
     saving = round(float(scratch["cpu_s"]) / float(reuse["cpu_s"]), 2)
     print(f"multi-shot saving (re-grounding CPU time / reuse CPU time): {saving}x")
+    alone, together = rows[3], rows[2]
+    threads = round(float(alone["simulation_s"]) / float(together["simulation_s"]), 2)
+    print(f"{together['mission']}: wall time with 1 thread / with {together['jobs']}: {threads}x")
     out = ROOT / "bench" / "results" / "agents.json"
     out.parent.mkdir(parents=True, exist_ok=True)
-    doc = {"runs": rows, "reuse_speedup": saving, "conflict_budget": CONFLICT_BUDGET}
+    doc = {
+        "runs": rows,
+        "reuse_speedup": saving,
+        "thread_speedup": threads,
+        "conflict_budget": CONFLICT_BUDGET,
+    }
     out.write_text(json.dumps(doc, indent=2) + "\n")
 
 

@@ -53,6 +53,23 @@ def test_json_report_and_trace(tmp_path):
     assert "summary" in json.loads(lines[-1])
 
 
+def test_jobs_change_nothing_in_the_report_and_must_be_at_least_one(tmp_path):
+    plan_file = tmp_path / "plan.json"
+    mission = str(MISSIONS / "uav_abort.mission")
+    r = runner.invoke(app, ["plan", mission, "--format", "json"])
+    assert r.exit_code == 0, r.output
+    plan_file.write_text(r.output)
+    runs = [
+        runner.invoke(app, ["simulate", mission, "--plan", str(plan_file), "--format", "json", *j])
+        for j in (["--jobs", "1"], ["-j", "2"])
+    ]
+    assert [r.exit_code for r in runs] == [0, 0], runs[0].output
+    assert runs[0].output == runs[1].output
+    r = runner.invoke(app, ["simulate", mission, "--jobs", "0"])
+    assert r.exit_code == 2
+    assert "--jobs" in r.output
+
+
 def test_yaml_report_with_a_plan_file(tmp_path):
     plan_file = tmp_path / "plan.json"
     r = runner.invoke(app, ["plan", str(MISSIONS / "relay_repair.mission"), "--format", "json"])

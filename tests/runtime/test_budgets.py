@@ -6,8 +6,11 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import threading
 
 from tests.runtime.conftest import bundled
+from uavdsl.runtime.agent import Agent, Decision
+from uavdsl.runtime.observation import Observation
 from uavdsl.runtime.reasoning import CONFLICT_BUDGET
 from uavdsl.runtime.report import trace_lines
 from uavdsl.runtime.simulation import simulate
@@ -32,6 +35,23 @@ def test_the_same_mission_and_seed_give_the_same_bytes_idle_and_with_both_cores_
             proc.wait()
     assert idle.reproducible and loaded.reproducible
     assert _bytes(idle) == _bytes(loaded)
+
+
+def test_agents_reasoning_on_threads_give_the_same_bytes_as_agents_taking_turns(monkeypatch):
+    mission, plan = bundled("uav_lost")
+    alone = simulate(mission, plan, seed=5, jobs=1)
+    threads: set[str] = set()
+    decide = Agent.decide
+
+    def recording(agent: Agent, observation: Observation) -> Decision:
+        threads.add(threading.current_thread().name)
+        return decide(agent, observation)
+
+    monkeypatch.setattr(Agent, "decide", recording)
+    together = simulate(mission, plan, seed=5, jobs=2)
+    assert threads and all(name.startswith("uavdsl-agent") for name in threads)
+    assert sum(len(a.calls) for a in together.agents.values()) > 0
+    assert _bytes(alone) == _bytes(together)
 
 
 def test_the_bundled_missions_never_hit_the_budget_and_every_call_counts_its_conflicts():

@@ -137,12 +137,15 @@ def simulate(
     replan: bool = True,
     seed: int = 0,
     time_limit: float | None = None,
+    jobs: int | None = None,
 ) -> SimulationReport:
     """Run ``plan`` (default: the ``strategy`` plan, made now) with one agent per UAV.
 
     ``replan=False`` executes the plan blindly. The same mission, plan and seed
     give the same report; ``report.success`` and ``report.metrics`` say how it
     went, ``report.to_dict()`` is the JSON report of ``uavdsl simulate``.
+    ``jobs`` agents reason at the same time (default: one per core; pass 1 when
+    you run several simulations in parallel yourself); it never changes the report.
     """
     from uavdsl.runtime.simulation import simulate as run
     from uavdsl.solve import plan_mission
@@ -150,7 +153,7 @@ def simulate(
     if plan is None:
         plan = plan_mission(mission, strategy, time_limit=time_limit).plan
     limits = {} if time_limit is None else {"time_limit": time_limit}
-    return run(mission, plan, replan=replan, seed=seed, **limits)
+    return run(mission, plan, replan=replan, seed=seed, jobs=jobs, **limits)
 
 
 def story(report: SimulationReport) -> tuple[StoryLine, ...]:

@@ -257,6 +257,17 @@ def simulate_command(
             "statements, else ideal; docs/network.md).",
         ),
     ] = None,
+    jobs: Annotated[
+        int | None,
+        typer.Option(
+            "--jobs",
+            "-j",
+            min=1,
+            max=512,
+            help="Agents that reason at the same time (default: one per core). "
+            "It changes how long the run takes, never its report.",
+        ),
+    ] = None,
 ) -> None:
     """Simulate a mission: agents observe, explain surprises and replan (docs/agents.md)."""
     try:
@@ -282,7 +293,13 @@ def simulate_command(
         radio = network_for(mission, seed, None if network is None else network.value)
         agent_limit = DEFAULT_TIME_LIMIT if time_limit is None else time_limit
         report = simulate(
-            mission, plan, replan=not no_replan, seed=seed, time_limit=agent_limit, network=radio
+            mission,
+            plan,
+            replan=not no_replan,
+            seed=seed,
+            time_limit=agent_limit,
+            network=radio,
+            jobs=jobs,
         )
     except CannotRun as exc:
         exit_cannot_run(exc)

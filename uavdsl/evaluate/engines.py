@@ -10,7 +10,6 @@ row), never the evaluation.
 
 from __future__ import annotations
 
-import os
 from collections import deque
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
@@ -34,11 +33,10 @@ class EngineError(Exception):
 
 
 def default_workers() -> int:
-    """The number of cores this process may use."""
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except AttributeError:  # not on Linux
-        return max(1, os.cpu_count() or 1)
+    """The number of cores this process may use (the same count as the agents' threads)."""
+    from uavdsl.runtime.simulation import available_cores
+
+    return available_cores()
 
 
 def run_inline(tasks: Sequence[Task]) -> Iterator[Result]:

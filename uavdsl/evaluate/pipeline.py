@@ -140,6 +140,7 @@ def fly(
         seed=seed,
         time_limit=DEFAULT_TIME_LIMIT if reasoning_limit is None else reasoning_limit,
         network=_network(mission, network, seed),
+        jobs=1,  # an evaluation already runs one simulation per core
     )
     seconds = time.perf_counter() - start
     agents = report.agents.values()

@@ -6,9 +6,21 @@ observation, collects the agents' actions, and advances the world; it stops
 when the base has every picture (the metrics cannot change after it) or at the
 horizon. A UAV that aborted, was lost or was diverted has left its controller:
 its agent no longer runs. A mission that fails is reported as failed.
+
+The agents of one step reason at the same time, on up to ``jobs`` threads: each
+has its own history and its own solver, and clingo releases Python's lock while
+it grounds and solves, so on a machine with several cores the step takes about
+as long as its slowest agent. Every call is bounded by a count of conflicts,
+not by the clock, and the decisions are collected in the mission's UAV order,
+so the report is the same, byte for byte, whatever ``jobs`` is.
 """
 
 from __future__ import annotations
+
+import os
+from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
 
 from uavdsl import limits
 from uavdsl.compile.size import position_cells
@@ -17,6 +29,7 @@ from uavdsl.model import Mission, Point
 from uavdsl.plan import Plan
 from uavdsl.runtime.agent import Agent, BlindAgent, Decision, brief
 from uavdsl.runtime.network import SimulatedNetwork, network_for
+from uavdsl.runtime.observation import Observation
 from uavdsl.runtime.reasoning import CONFLICT_BUDGET, SAFETY_NET_SECONDS
 from uavdsl.runtime.report import SimulationReport, StepRecord, UavRecord
 from uavdsl.runtime.truth import GroundTruth, WorldState
@@ -27,6 +40,7 @@ __all__ = [
     "DEFAULT_TIME_LIMIT",
     "DEFAULT_CONFLICTS",
     "agent_cells",
+    "available_cores",
     "check_simulation_size",
     "simulate",
 ]
@@ -44,6 +58,35 @@ class PlanMismatch(ValueError):
 
 class SimulationTooLarge(MissionError):
     """The agents of this mission would ground more than ``limits.MAX_AGENT_CELLS`` (E601)."""
+
+
+def available_cores() -> int:
+    """The number of cores this process may use (the default for parallel work)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+@contextmanager
+def _turns(jobs: int) -> Iterator[ThreadPoolExecutor | None]:
+    """A pool of ``jobs`` threads for the agents' turns, or ``None`` to take them in turn."""
+    if jobs <= 1:
+        yield None
+        return
+    pool = ThreadPoolExecutor(max_workers=jobs, thread_name_prefix="uavdsl-agent")
+    try:
+        yield pool
+    finally:
+        # On an error or an interrupt, do not start the turns still queued.
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _turn(agent: Agent | BlindAgent, observation: Observation, spent: bool) -> Decision:
+    """One agent's turn: its decision, or its lost-link behaviour once the work is spent."""
+    if isinstance(agent, Agent) and spent:
+        return agent.give_up(observation)
+    return agent.decide(observation)
 
 
 def agent_cells(mission: Mission) -> int:
@@ -140,6 +183,7 @@ def simulate(
     reuse: bool = True,
     conflicts: int = DEFAULT_CONFLICTS,
     max_work: int = limits.MAX_REASONING_WORK,
+    jobs: int | None = None,
 ) -> SimulationReport:
     """Run ``plan`` in ``mission``'s real world with one agent per UAV.
 
@@ -157,6 +201,10 @@ def simulate(
     located E601), and once the agents together have spent ``max_work`` (default
     ``limits.MAX_REASONING_WORK``) they stop reasoning and follow the lost-link
     behaviour for the rest of the run.
+
+    ``jobs`` is how many agents reason at the same time (default: the cores this
+    process may use, see the module docstring); it changes how long the run takes,
+    never its report. Pass 1 where simulations already run in parallel.
     """
     _check_plan(mission, plan)
     if replan:
@@ -174,25 +222,25 @@ def simulate(
     done: set[str] = set()
     steps: list[StepRecord] = []
     work = 0
-    while True:
-        state = world.state
-        decisions: dict[str, Decision] = {}
-        for u in mission.uavs:
-            if state.uavs[u].status == "active":
-                agent = agents[u]
-                if isinstance(agent, Agent) and work >= max_work:
-                    d = agent.give_up(world.observe(u))
-                else:
-                    d = agent.decide(world.observe(u))
-                decisions[u] = d
-                if d.done:
-                    done.add(u)
-        steps.append(_record(state, world.recorder.received, decisions, done))
-        work = sum(a.reasoner.work for a in agents.values() if isinstance(a, Agent))
-        if world.recorder.done or state.step >= mission.horizon:
-            break
-        intents: dict[str, Point] = {u: d.move_to for u, d in decisions.items()}
-        world.advance(intents)
+    threads = min(available_cores() if jobs is None else jobs, len(agents)) if replan else 1
+    with _turns(threads) as pool:
+        while True:
+            state = world.state
+            active = [u for u in mission.uavs if state.uavs[u].status == "active"]
+            turn_args = (
+                [agents[u] for u in active],
+                [world.observe(u) for u in active],
+                [work >= max_work] * len(active),
+            )
+            turns = pool.map(_turn, *turn_args) if pool is not None else map(_turn, *turn_args)
+            decisions: dict[str, Decision] = dict(zip(active, turns, strict=True))
+            done.update(u for u, d in decisions.items() if d.done)
+            steps.append(_record(state, world.recorder.received, decisions, done))
+            work = sum(a.reasoner.work for a in agents.values() if isinstance(a, Agent))
+            if world.recorder.done or state.step >= mission.horizon:
+                break
+            intents: dict[str, Point] = {u: d.move_to for u, d in decisions.items()}
+            world.advance(intents)
     return SimulationReport(
         mission=mission,
         strategy=plan.strategy,
