@@ -7,11 +7,14 @@ from pathlib import Path
 
 import clingo
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from tests.support.missions import line_mission, tiny_mission
-from uavdsl.compile import STRATEGIES, compile_mission
-from uavdsl.compile.compiler import twins
+from uavdsl.compile import STRATEGIES, compile_mission, module_path
+from uavdsl.compile.compiler import twins, uav_link_encoding, uav_link_facts
 from uavdsl.compile.terms import symbol_name, symbol_point
+from uavdsl.model import squared_distance
 
 GOLDEN = Path(__file__).parent / "golden"
 
@@ -99,11 +102,91 @@ def test_fixed_network_components_are_named_by_first_member() -> None:
     assert covers == {("Base", p) for p in mission.locations if p != (9, 9)} | {("R2", (9, 9))}
 
 
+_LINK_FACTS = ("in_range(", "x_near(", "y_near(", "radio_reach(")
+
+
 def test_radio_facts_only_for_the_aware_strategy() -> None:
     mission = _golden_missions()["line_relay"]
-    assert "in_range(" in compile_mission(mission, "aware").facts
+    assert "x_near(" in compile_mission(mission, "aware").facts
     for strategy in ("optimistic", "unaware"):
-        assert "in_range(" not in compile_mission(mission, strategy).facts
+        facts = compile_mission(mission, strategy).facts
+        assert not any(f in facts for f in _LINK_FACTS)
+
+
+def test_a_mission_with_one_uav_has_no_facts_for_links_between_uavs() -> None:
+    facts = compile_mission(_golden_missions()["awkward"], "aware").facts
+    assert not any(f in facts for f in _LINK_FACTS)
+    assert "covers(" in facts  # the UAV's links to the base and relays stay
+
+
+_LATTICE = [(3 * i, 3 * j) for i in range(7) for j in range(7)]
+_SCATTERED = [((i * 97) % 401, (i * 211) % 389) for i in range(1, 50)]
+
+
+@pytest.mark.parametrize(
+    ("points", "radio_range", "expected"),
+    [
+        (_LATTICE, 7, "offsets"),  # a few close x and y values
+        (_LATTICE, 30, "offsets"),
+        (_SCATTERED, 150, "pairs"),  # distinct coordinates, a long range: many offsets
+    ],
+)
+def test_the_compiler_writes_the_encoding_of_links_that_grounds_fewer_rules(
+    points: list[tuple[int, int]], radio_range: int, expected: str
+) -> None:
+    mission = tiny_mission(
+        targets={"t1": points[1]},
+        uavs={"u1": "hb", "u2": "hb", "u3": "hb"},
+        locations=points,
+        radio_range=radio_range,
+    )
+    assert uav_link_encoding(mission) == expected
+    facts = compile_mission(mission, "aware").facts
+    assert ("x_near(" in facts) == (expected == "offsets")
+    assert ("in_range(" in facts) == (expected == "pairs")
+
+
+def _links_at_start(mission, encoding: str) -> set[tuple[str, str]]:
+    facts = [
+        line
+        for line in compile_mission(mission, "aware").facts.splitlines()
+        if not line.startswith(_LINK_FACTS)
+    ]
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], "\n".join(facts) + "\n" + uav_link_facts(mission, encoding))
+    for module in ("motion.lp", "network.lp"):
+        ctl.load(str(module_path(module)))
+    ctl.ground([("base", []), ("check", [clingo.Number(0)])])
+    links = {
+        (symbol_name(a.symbol.arguments[0]), symbol_name(a.symbol.arguments[1]))
+        for a in ctl.symbolic_atoms.by_signature("linked", 3)
+    }
+    return {(u, v) for u, v in links if u in mission.uavs and v in mission.uavs}
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    points=st.lists(
+        st.tuples(st.integers(-12, 12), st.integers(-12, 12)), min_size=3, max_size=12, unique=True
+    ),
+    radio_range=st.integers(0, 9),
+    data=st.data(),
+)
+def test_both_encodings_link_exactly_the_uavs_within_radio_range(points, radio_range, data):
+    starts = data.draw(st.lists(st.sampled_from(points), min_size=2, max_size=3))
+    uavs = {f"u{i + 1}": p for i, p in enumerate(starts)}
+    base = (40, 40)  # out of everyone's range: only links between UAVs
+    mission = tiny_mission(
+        targets={"t1": points[0]}, uavs=uavs, base=base, locations=points, radio_range=radio_range
+    )
+    expected = {
+        (u, v)
+        for u, p in uavs.items()
+        for v, q in uavs.items()
+        if u < v and squared_distance(p, q) <= radio_range * radio_range
+    }
+    assert _links_at_start(mission, "pairs") == expected
+    assert _links_at_start(mission, "offsets") == expected
 
 
 @pytest.mark.parametrize(("strategy", "bound"), [("aware", 4), ("optimistic", 4), ("unaware", 8)])

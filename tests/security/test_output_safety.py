@@ -95,11 +95,11 @@ radio range 7
 move range 3
 horizon 30
 base hb at (0, 0)
-target t1 at (60, 60)
-waypoints from (0, 0) to (60, 60) step 3
+target t1 at (120, 120)
+waypoints from (0, 0) to (120, 120) step 3
 uav u1 at hb
 """
-"""A mission whose compiled program (about 270 KB) is far larger than a pipe's buffer."""
+"""A mission whose compiled program (about 220 KB) is far larger than a pipe's buffer."""
 
 
 def test_a_closed_pipe_is_one_line_and_exit_2(tmp_path: Path) -> None:

@@ -32,6 +32,8 @@ __all__ = [
     "module_path",
     "strategy_modules",
     "twins",
+    "uav_link_encoding",
+    "uav_link_facts",
 ]
 
 STRATEGIES = ("aware", "optimistic", "unaware")
@@ -219,18 +221,94 @@ def _components(mission: Mission) -> tuple[dict[str, str], list[tuple[str, str]]
     return component, [(fixed[i], fixed[j]) for i, j in links]
 
 
-def _radio(w: _FactWriter, mission: Mission) -> None:
+def _near_values(values: Iterable[int], radius: int) -> list[tuple[int, int]]:
+    """Pairs ``(a, b)`` of the distinct ``values`` with ``|a - b| <= radius``, each value with
+    itself and both directions, in order (one sweep over the sorted values)."""
+    ordered = sorted(set(values))
+    pairs: list[tuple[int, int]] = []
+    first = 0
+    for b in ordered:
+        while b - ordered[first] > radius:
+            first += 1
+        for a in ordered[first:]:
+            if a > b:
+                break
+            pairs.append((a, b))
+            if a != b:
+                pairs.append((b, a))
+    return sorted(pairs)
+
+
+def uav_link_encoding(mission: Mission) -> str:
+    """Which encoding of network.lp's links between two UAVs grounds fewer rules: ``pairs``
+    or ``offsets`` (:func:`uav_link_facts`)."""
+    return _uav_link_facts(mission)[0]
+
+
+def uav_link_facts(mission: Mission, encoding: str | None = None) -> str:
+    """The facts of network.lp's links between two UAVs, in ``encoding`` (default: the one
+    that grounds fewer rules, which the compiler writes).
+
+    ``pairs``: ``in_range/2``, a rule per pair of locations within radio range, per
+    UAV and step. ``offsets``: ``x_near/2``, ``y_near/2`` and ``radio_reach/1``, a rule
+    per pair of close x (or y) values and per pair of offsets, per pair of UAVs and
+    step. On a lattice the offsets are tens of times fewer (900 locations, radio
+    range 7: 325 against 17 600 per UAV and step), but with a long radio range over
+    scattered coordinates they can outnumber the pairs. Both give the same links.
+    """
+    w = _FactWriter()
+    _uav_links(w, mission, encoding)
+    return w.text()
+
+
+def _uav_link_facts(
+    mission: Mission, encoding: str | None = None
+) -> tuple[str, list[tuple[int, int]], list[tuple[int, int]], dict[int, list[int]]]:
     locations = list(mission.locations)
-    w.comment("location pairs within radio range (both directions, each location with itself)")
     in_range: dict[int, list[int]] = defaultdict(list)
     for i, j in pairs_within(locations, mission.radio_range):
         in_range[i].append(j)
         in_range[j].append(i)
+    xs = _near_values((p[0] for p in locations), mission.radio_range)
+    ys = _near_values((p[1] for p in locations), mission.radio_range)
+    if encoding is None:
+        offsets = len({a - b for a, b in xs}) * len({a - b for a, b in ys})
+        n = len(mission.uavs)
+        by_pairs = n * (len(locations) + sum(len(js) for js in in_range.values()))
+        by_offsets = n * (n - 1) // 2 * (len(xs) + len(ys) + offsets)
+        encoding = "offsets" if by_offsets <= by_pairs else "pairs"
+    elif encoding not in ("pairs", "offsets"):
+        raise ValueError(f"unknown encoding {encoding!r}; expected pairs or offsets")
+    return encoding, xs, ys, in_range
+
+
+def _uav_links(w: _FactWriter, mission: Mission, encoding: str | None = None) -> None:
+    if encoding is None and len(mission.uavs) < 2:
+        w.comment("no links between UAVs: the mission has one UAV")
+        w.blank()
+        return
+    encoding, xs, ys, in_range = _uav_link_facts(mission, encoding)
+    if encoding == "offsets":
+        w.comment("UAV-to-UAV links by offsets: x (and y) values within radio range of each other")
+        w.fact("radio_reach", mission.radio_range * mission.radio_range)
+        for a, b in xs:
+            w.fact("x_near", a, b)
+        for a, b in ys:
+            w.fact("y_near", a, b)
+        w.blank()
+        return
+    w.comment("location pairs within radio range (both directions, each location with itself)")
+    locations = list(mission.locations)
     terms = [point_term(p) for p in locations]  # built once: there are many pairs
     for i in range(len(locations)):
         for j in sorted([i, *in_range[i]]):
             w.fact("in_range", terms[i], terms[j])
     w.blank()
+
+
+def _radio(w: _FactWriter, mission: Mission) -> None:
+    locations = list(mission.locations)
+    _uav_links(w, mission)
 
     component, links = _components(mission)
     fixed = (mission.base, *mission.relays)

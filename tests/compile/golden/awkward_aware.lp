@@ -39,27 +39,7 @@ neighbour((1,0),(0,0)).
 neighbour((1,0),(2,0)).
 neighbour((2,0),(1,0)).
 
-% location pairs within radio range (both directions, each location with itself)
-in_range((0,0),(0,0)).
-in_range((0,0),(0,1)).
-in_range((0,0),(0,2)).
-in_range((0,0),(1,0)).
-in_range((0,0),(2,0)).
-in_range((0,1),(0,0)).
-in_range((0,1),(0,1)).
-in_range((0,1),(0,2)).
-in_range((0,1),(1,0)).
-in_range((0,2),(0,0)).
-in_range((0,2),(0,1)).
-in_range((0,2),(0,2)).
-in_range((1,0),(0,0)).
-in_range((1,0),(0,1)).
-in_range((1,0),(1,0)).
-in_range((1,0),(2,0)).
-in_range((2,0),(0,0)).
-in_range((2,0),(1,0)).
-in_range((2,0),(2,0)).
-in_range((9,9),(9,9)).
+% no links between UAVs: the mission has one UAV
 
 % components of the fixed network (base and relays), named by their first member
 component("Base").

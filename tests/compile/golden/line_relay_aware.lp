@@ -36,20 +36,22 @@ neighbour((3,0),(2,0)).
 neighbour((3,0),(4,0)).
 neighbour((4,0),(3,0)).
 
-% location pairs within radio range (both directions, each location with itself)
-in_range((0,0),(0,0)).
-in_range((0,0),(1,0)).
-in_range((1,0),(0,0)).
-in_range((1,0),(1,0)).
-in_range((1,0),(2,0)).
-in_range((2,0),(1,0)).
-in_range((2,0),(2,0)).
-in_range((2,0),(3,0)).
-in_range((3,0),(2,0)).
-in_range((3,0),(3,0)).
-in_range((3,0),(4,0)).
-in_range((4,0),(3,0)).
-in_range((4,0),(4,0)).
+% UAV-to-UAV links by offsets: x (and y) values within radio range of each other
+radio_reach(1).
+x_near(0,0).
+x_near(0,1).
+x_near(1,0).
+x_near(1,1).
+x_near(1,2).
+x_near(2,1).
+x_near(2,2).
+x_near(2,3).
+x_near(3,2).
+x_near(3,3).
+x_near(3,4).
+x_near(4,3).
+x_near(4,4).
+y_near(0,0).
 
 % components of the fixed network (base and relays), named by their first member
 component(hb).

@@ -5,8 +5,9 @@
 %          (defined fluent, closed world: -h(in_contact(N,M),S) otherwise).
 % Actions  o(break(N),S) / o(repair(N),S): exogenous; N is down / up from
 %          S+1. The planner never generates them; the agents' diagnosis does.
-% Instance facts used: node/1 (pictures.lp), uav/1, in_range/2, component/1,
-%   member/2, covers/2, node_covers/2, fixed_link/2.
+% Instance facts used: node/1 (pictures.lp), uav/1, component/1, member/2,
+%   covers/2, node_covers/2, fixed_link/2, and either in_range/2 or x_near/2,
+%   y_near/2 and radio_reach/1 (links between UAVs, below).
 %
 % Speed-up over the paper's rules (same contact relation, see docs/asp.md):
 % the base and the relays never move, so the compiler precomputes the
@@ -25,6 +26,11 @@
 % The initial state: nodes observed down at step 0 (agents' histories, the
 % paper's obs/3); nodes are up otherwise. The planner has no observations.
 #defined obs/3.
+% The facts of the encoding of UAV-to-UAV links that the compiler did not choose.
+#defined in_range/2.
+#defined x_near/2.
+#defined y_near/2.
+#defined radio_reach/1.
 h(down(N),0) :- obs(down(N),true,0), node(N).
 
 #program step(t).
@@ -52,13 +58,27 @@ unit_of(N,C,t) :- member(N,C), component(C), not broken(C,t).
 unit_of(N,N,t) :- member(N,C), broken(C,t), not h(down(N),t).
 unit_of(U,U,t) :- uav(U), unit(U,t).
 
-% near(U,L,S): location L is within radio range of up UAV U at S.
-near(U,L,t) :- uav(U), unit(U,t), h(at(U,M),t), in_range(M,L).
-
 % linked(X,Y,S): units X and Y are linked at S (squared distance within the
 % squared radio range, both up). Fixed-to-fixed links inside an intact
 % component are already folded into the component.
+%
+% Between two UAVs, in one of two encodings; the compiler writes the facts of
+% the one that grounds fewer rules for the mission (uavdsl/compile/compiler.py).
+% By location pairs (in_range/2): near(U,L,S), location L is within radio
+% range of up UAV U at S, and V is linked to U when it stands at such an L.
+near(U,L,t) :- uav(U), unit(U,t), h(at(U,M),t), in_range(M,L).
 linked(U,V,t) :- near(U,L,t), uav(V), unit(V,t), h(at(V,L),t), U < V.
+% By offsets (x_near/2, y_near/2, radio_reach/1): a UAV stands at one location
+% per step, so it has one x and one y; dx(U,V,D,S) is the offset of their x
+% when it is within the radio range (dy likewise), and the two offsets decide
+% the squared distance. On a lattice this is a rule per pair of close x values
+% instead of per pair of close locations: at 900 locations, more than half of
+% the planner's ground rules were near/3.
+ux(U,X,t) :- uav(U), unit(U,t), h(at(U,(X,_)),t).
+uy(U,Y,t) :- uav(U), unit(U,t), h(at(U,(_,Y)),t).
+dx(U,V,X1-X2,t) :- ux(U,X1,t), x_near(X1,X2), ux(V,X2,t), U < V.
+dy(U,V,Y1-Y2,t) :- uy(U,Y1,t), y_near(Y1,Y2), uy(V,Y2,t), U < V.
+linked(U,V,t) :- dx(U,V,DX,t), dy(U,V,DY,t), radio_reach(R2), DX*DX + DY*DY <= R2.
 linked(U,C,t) :- uav(U), unit(U,t), h(at(U,L),t), covers(C,L), component(C), not broken(C,t).
 linked(U,N,t) :- uav(U), unit(U,t), h(at(U,L),t), node_covers(N,L),
                  member(N,C), broken(C,t), unit(N,t).
