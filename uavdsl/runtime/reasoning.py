@@ -72,9 +72,9 @@ CONFLICT_BUDGET = 20_000
 """Conflicts allowed to each reasoning call (clingo's solve limit): the deterministic bound.
 
 Measured on the bundled missions (``python bench/bench_agents.py --budgets``): no call
-needs more than 569 conflicts (relay_failure's compute_plan), so a call that meets
+needs more than 736 conflicts (relay_failure_geo's compute_plan), so a call that meets
 this budget is one the bundled missions never make; on the bench's generated missions
-of up to 144 locations and 4 UAVs the largest call needs 11,095. A call stopped by it ends
+of up to 144 locations and 4 UAVs the largest call needs 15,858. A call stopped by it ends
 the same way on every machine and under any load: its best answer so far is used,
 as after a wall-clock timeout, and the run stays reproducible."""
 
