@@ -1,8 +1,9 @@
 % network.lp -- radio links and contact (spec section 3, Radio).
 %
 % Fluents  h(down(N),S): radio node N is down at S (inertial).
-%          h(in_contact(N,M),S): N and M are connected by a chain of links at S
-%          (defined fluent, closed world: -h(in_contact(N,M),S) otherwise).
+%          h(in_contact(U,N),S): UAV U and radio node N are connected by a
+%          chain of links at S (defined fluent, closed world:
+%          -h(in_contact(U,N),S) otherwise).
 % Actions  o(break(N),S) / o(repair(N),S): exogenous; N is down / up from
 %          S+1. The planner never generates them; the agents' diagnosis does.
 % Instance facts used: node/1 (pictures.lp), uav/1, component/1, member/2,
@@ -91,7 +92,12 @@ adjacent(Y,X,t) :- linked(X,Y,t).
 reach(X,X,t) :- unit(X,t).
 reach(X,Z,t) :- reach(X,Y,t), adjacent(Y,Z,t).
 
-% in_contact between radio nodes: their units are connected.
-h(in_contact(N,M),t) :- unit_of(N,X,t), unit_of(M,Y,t), N != M, reach(X,Y,t).
-% Closed world: nodes not shown to be in contact are not.
--h(in_contact(N,M),t) :- node(N), node(M), N != M, not h(in_contact(N,M),t).
+% in_contact of a UAV with a radio node: their units are connected. Only a
+% UAV's contacts are ever read (its observations, the tie-break of
+% planning.lp, the agents' custody of pictures); the sharing of pictures uses
+% reach/3 directly. Between two fixed nodes the fluent would be a rule per
+% pair of them and step (at 900 locations, 43 relays: 1 806 pairs, against
+% 138 with a UAV on one side).
+h(in_contact(U,N),t) :- uav(U), unit_of(U,X,t), unit_of(N,Y,t), U != N, reach(X,Y,t).
+% Closed world: a UAV not shown to be in contact with a node is not.
+-h(in_contact(U,N),t) :- uav(U), node(N), U != N, not h(in_contact(U,N),t).
