@@ -96,7 +96,7 @@ reach(X,Z,t) :- reach(X,Y,t), adjacent(Y,Z,t).
 % UAV's contacts are ever read (its observations, the tie-break of
 % planning.lp, the agents' custody of pictures); the sharing of pictures uses
 % reach/3 directly. Between two fixed nodes the fluent would be a rule per
-% pair of them and step (at 900 locations, 43 relays: 1 806 pairs, against
+% pair of them and step (at 900 locations, 44 fixed nodes: 1 892 pairs, against
 % 138 with a UAV on one side).
 h(in_contact(U,N),t) :- uav(U), unit_of(U,X,t), unit_of(N,Y,t), U != N, reach(X,Y,t).
 % Closed world: a UAV not shown to be in contact with a node is not.
