@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.support.missions import line_mission, tiny_mission
-from uavdsl.compile import STRATEGIES, compile_mission, module_path
+from uavdsl.compile import STRATEGIES, compile_mission, compiler, module_path
 from uavdsl.compile.compiler import twins, uav_link_encoding, uav_link_facts
 from uavdsl.compile.terms import symbol_name, symbol_point
 from uavdsl.model import squared_distance
@@ -144,6 +144,22 @@ def test_the_compiler_writes_the_encoding_of_links_that_grounds_fewer_rules(
     facts = compile_mission(mission, "aware").facts
     assert ("x_near(" in facts) == (expected == "offsets")
     assert ("in_range(" in facts) == (expected == "pairs")
+
+
+def test_close_x_values_far_apart_in_y_are_counted_not_built(monkeypatch) -> None:
+    # 2 000 locations with close x values and y far apart: 2 million pairs of close x
+    # values, but no two locations within radio range of each other.
+    column = [(i, 500 * i) for i in range(2000)]
+    mission = tiny_mission(
+        targets={"t1": column[1]}, uavs={"u1": "hb", "u2": "hb"}, locations=column, radio_range=499
+    )
+
+    def never(values: list[int], radius: int) -> list[tuple[int, int]]:
+        raise AssertionError("the pairs of close values were built")
+
+    monkeypatch.setattr(compiler, "_near_values", never)
+    assert uav_link_encoding(mission) == "pairs"
+    assert "in_range(" in compile_mission(mission, "aware").facts
 
 
 def _links_at_start(mission, encoding: str) -> set[tuple[str, str]]:

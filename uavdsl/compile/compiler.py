@@ -221,16 +221,27 @@ def _components(mission: Mission) -> tuple[dict[str, str], list[tuple[str, str]]
     return component, [(fixed[i], fixed[j]) for i, j in links]
 
 
-def _near_values(values: Iterable[int], radius: int) -> list[tuple[int, int]]:
-    """Pairs ``(a, b)`` of the distinct ``values`` with ``|a - b| <= radius``, each value with
-    itself and both directions, in order (one sweep over the sorted values)."""
-    ordered = sorted(set(values))
+def _near_count(values: list[int], radius: int) -> int:
+    """How many pairs :func:`_near_values` would return for the sorted distinct ``values``,
+    counted in one sweep without building them (they can be many more than the
+    locations: close x values far apart in y)."""
+    count, first = 0, 0
+    for i, b in enumerate(values):
+        while b - values[first] > radius:
+            first += 1
+        count += 2 * (i - first) + 1
+    return count
+
+
+def _near_values(values: list[int], radius: int) -> list[tuple[int, int]]:
+    """Pairs ``(a, b)`` of the sorted distinct ``values`` with ``|a - b| <= radius``, each
+    value with itself and both directions, in order."""
     pairs: list[tuple[int, int]] = []
     first = 0
-    for b in ordered:
-        while b - ordered[first] > radius:
+    for b in values:
+        while b - values[first] > radius:
             first += 1
-        for a in ordered[first:]:
+        for a in values[first:]:
             if a > b:
                 break
             pairs.append((a, b))
@@ -263,20 +274,35 @@ def uav_link_facts(mission: Mission, encoding: str | None = None) -> str:
 
 def _uav_link_facts(
     mission: Mission, encoding: str | None = None
-) -> tuple[str, list[tuple[int, int]], list[tuple[int, int]], dict[int, list[int]]]:
+) -> tuple[str, list[int], list[int], dict[int, list[int]]]:
+    """The encoding (chosen when ``None``), the sorted distinct x and y values and the
+    location pairs within radio range (bounded by ``MAX_RADIO_PAIRS``, checked first).
+
+    The close x (and y) values are counted before any pair of them is built, and
+    built only when they are fewer than the location pairs, so a mission whose
+    close x values are many (far apart in y) never builds them."""
     locations = list(mission.locations)
+    r = mission.radio_range
     in_range: dict[int, list[int]] = defaultdict(list)
-    for i, j in pairs_within(locations, mission.radio_range):
+    for i, j in pairs_within(locations, r):
         in_range[i].append(j)
         in_range[j].append(i)
-    xs = _near_values((p[0] for p in locations), mission.radio_range)
-    ys = _near_values((p[1] for p in locations), mission.radio_range)
+    xs = sorted({p[0] for p in locations})
+    ys = sorted({p[1] for p in locations})
     if encoding is None:
-        offsets = len({a - b for a, b in xs}) * len({a - b for a, b in ys})
         n = len(mission.uavs)
+        uav_pairs = n * (n - 1) // 2
         by_pairs = n * (len(locations) + sum(len(js) for js in in_range.values()))
-        by_offsets = n * (n - 1) // 2 * (len(xs) + len(ys) + offsets)
-        encoding = "offsets" if by_offsets <= by_pairs else "pairs"
+        close = _near_count(xs, r) + _near_count(ys, r)
+        if uav_pairs == 0:
+            encoding = "offsets"  # no links between UAVs at all: the smallest
+        elif uav_pairs * close > by_pairs:
+            encoding = "pairs"
+        else:
+            dxs = {a - b for a, b in _near_values(xs, r)}
+            dys = {a - b for a, b in _near_values(ys, r)}
+            by_offsets = uav_pairs * (close + len(dxs) * len(dys))
+            encoding = "offsets" if by_offsets <= by_pairs else "pairs"
     elif encoding not in ("pairs", "offsets"):
         raise ValueError(f"unknown encoding {encoding!r}; expected pairs or offsets")
     return encoding, xs, ys, in_range
@@ -289,11 +315,12 @@ def _uav_links(w: _FactWriter, mission: Mission, encoding: str | None = None) ->
         return
     encoding, xs, ys, in_range = _uav_link_facts(mission, encoding)
     if encoding == "offsets":
+        r = mission.radio_range
         w.comment("UAV-to-UAV links by offsets: x (and y) values within radio range of each other")
-        w.fact("radio_reach", mission.radio_range * mission.radio_range)
-        for a, b in xs:
+        w.fact("radio_reach", r * r)
+        for a, b in _near_values(xs, r):
             w.fact("x_near", a, b)
-        for a, b in ys:
+        for a, b in _near_values(ys, r):
             w.fact("y_near", a, b)
         w.blank()
         return
