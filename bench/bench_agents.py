@@ -25,8 +25,8 @@ function, the largest number of conflicts a call needed: the measurement behind
 
 ``--quick`` runs only the first scale instance. ``--jobs`` is how many agents
 reason at the same time (default: one per core); the first scale instance also
-runs with one, and the ratio of the two wall times is printed. Writes bench/results/agents.json
-(or bench/results/agent-budgets.json).
+runs with one, and the ratio of the two wall times is printed. Writes
+bench/results/agents.json (or bench/results/agent-budgets.json).
 """
 
 from __future__ import annotations
@@ -173,18 +173,19 @@ def main() -> None:
     reuse = _run("relay_failure", mission, plan, True, args.jobs)
     scratch = _run("relay_failure", mission, plan, False, args.jobs)
     rows = [reuse, scratch]
-    for i, spec in enumerate(SCALE[:1] if args.quick else SCALE):
-        instance = scale_mission(spec)
-        rows.append(_run(spec.label, *instance, jobs=args.jobs))
-        if i == 0:  # the same mission with the agents taking turns: what the threads save
-            rows.append(_run(spec.label, *instance, jobs=1))
+    first = SCALE[0]
+    together = _run(first.label, *scale_mission(first), jobs=args.jobs)
+    # The same mission with the agents taking turns: what the threads save.
+    alone = _run(first.label, *scale_mission(first), jobs=1)
+    rows += [together, alone]
+    for spec in [] if args.quick else SCALE[1:]:
+        rows.append(_run(spec.label, *scale_mission(spec), jobs=args.jobs))
     print(" | ".join(KEYS) + " | cpu vs paper")
     for r in rows:
         ratio = round(float(r["cpu_s"]) / float(reuse["cpu_s"]), 2)
         print(" | ".join(str(r[k]) for k in KEYS) + f" | {ratio}x")
     saving = round(float(scratch["cpu_s"]) / float(reuse["cpu_s"]), 2)
     print(f"multi-shot saving (re-grounding CPU time / reuse CPU time): {saving}x")
-    alone, together = rows[3], rows[2]
     threads = round(float(alone["simulation_s"]) / float(together["simulation_s"]), 2)
     print(f"{together['mission']}: wall time with 1 thread / with {together['jobs']}: {threads}x")
     out = ROOT / "bench" / "results" / "agents.json"
