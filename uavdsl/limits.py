@@ -52,7 +52,8 @@ MAX_INT_DIGITS = 12
 """Integer literals longer than this are refused by the parser before conversion."""
 
 MAX_RADIO_PAIRS = 300_000
-"""Pairs of locations within radio range that a compiled program may hold (``in_range/2``).
+"""Pairs of locations within radio range that a compiled program may hold (``in_range/2``,
+or the links between UAVs by offsets, which the compiler writes only when they are fewer).
 
 Checked by :func:`uavdsl.compile.size.check_program_size` before any fact is
 written: beyond it, compiling and grounding alone take minutes and gigabytes.
