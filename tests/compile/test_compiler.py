@@ -114,7 +114,9 @@ def test_radio_facts_only_for_the_aware_strategy() -> None:
 
 
 def test_a_mission_with_one_uav_has_no_facts_for_links_between_uavs() -> None:
-    facts = compile_mission(_golden_missions()["awkward"], "aware").facts
+    mission = _golden_missions()["awkward"]
+    assert uav_link_encoding(mission) == "none"
+    facts = compile_mission(mission, "aware").facts
     assert not any(f in facts for f in _LINK_FACTS)
     assert "covers(" in facts  # the UAV's links to the base and relays stay
 

@@ -252,7 +252,7 @@ def _near_values(values: list[int], radius: int) -> list[tuple[int, int]]:
 
 def uav_link_encoding(mission: Mission) -> str:
     """Which encoding of network.lp's links between two UAVs grounds fewer rules: ``pairs``
-    or ``offsets`` (:func:`uav_link_facts`)."""
+    or ``offsets`` (:func:`uav_link_facts`); ``none`` for a mission with one UAV."""
     return _uav_link_facts(mission)[0]
 
 
@@ -275,12 +275,17 @@ def uav_link_facts(mission: Mission, encoding: str | None = None) -> str:
 def _uav_link_facts(
     mission: Mission, encoding: str | None = None
 ) -> tuple[str, list[int], list[int], dict[int, list[int]]]:
-    """The encoding (chosen when ``None``), the sorted distinct x and y values and the
-    location pairs within radio range (bounded by ``MAX_RADIO_PAIRS``, checked first).
+    """The encoding (chosen when ``None``: ``none`` for one UAV), the sorted distinct x and
+    y values and the location pairs within radio range (bounded by ``MAX_RADIO_PAIRS``,
+    checked first).
 
     The close x (and y) values are counted before any pair of them is built, and
     built only when they are fewer than the location pairs, so a mission whose
     close x values are many (far apart in y) never builds them."""
+    n = len(mission.uavs)
+    uav_pairs = n * (n - 1) // 2
+    if encoding is None and uav_pairs == 0:
+        return "none", [], [], {}  # no links between UAVs at all
     locations = list(mission.locations)
     r = mission.radio_range
     in_range: dict[int, list[int]] = defaultdict(list)
@@ -290,13 +295,9 @@ def _uav_link_facts(
     xs = sorted({p[0] for p in locations})
     ys = sorted({p[1] for p in locations})
     if encoding is None:
-        n = len(mission.uavs)
-        uav_pairs = n * (n - 1) // 2
         by_pairs = n * (len(locations) + sum(len(js) for js in in_range.values()))
         close = _near_count(xs, r) + _near_count(ys, r)
-        if uav_pairs == 0:
-            encoding = "offsets"  # no links between UAVs at all: the smallest
-        elif uav_pairs * close > by_pairs:
+        if uav_pairs * close > by_pairs:
             encoding = "pairs"
         else:
             dxs = {a - b for a, b in _near_values(xs, r)}
@@ -309,11 +310,11 @@ def _uav_link_facts(
 
 
 def _uav_links(w: _FactWriter, mission: Mission, encoding: str | None = None) -> None:
-    if encoding is None and len(mission.uavs) < 2:
+    encoding, xs, ys, in_range = _uav_link_facts(mission, encoding)
+    if encoding == "none":
         w.comment("no links between UAVs: the mission has one UAV")
         w.blank()
         return
-    encoding, xs, ys, in_range = _uav_link_facts(mission, encoding)
     if encoding == "offsets":
         r = mission.radio_range
         w.comment("UAV-to-UAV links by offsets: x (and y) values within radio range of each other")
