@@ -210,20 +210,21 @@ def simulate(
     if replan:
         check_simulation_size(mission)
     world = GroundTruth(mission, network if network is not None else network_for(mission, seed))
-    agents: dict[str, Agent | BlindAgent] = {}
-    for u in mission.uavs:
-        briefing = brief(mission, plan, u)
-        if replan:
-            agents[u] = Agent(
-                briefing, time_limit=time_limit, seed=seed, reuse=reuse, conflicts=conflicts
-            )
-        else:
-            agents[u] = BlindAgent(briefing)
+
+    def build(uav: str) -> Agent | BlindAgent:
+        briefing = brief(mission, plan, uav)
+        if not replan:
+            return BlindAgent(briefing)
+        return Agent(briefing, time_limit=time_limit, seed=seed, reuse=reuse, conflicts=conflicts)
+
     done: set[str] = set()
     steps: list[StepRecord] = []
     work = 0
-    threads = min(available_cores() if jobs is None else jobs, len(agents)) if replan else 1
+    threads = min(available_cores() if jobs is None else jobs, len(mission.uavs)) if replan else 1
     with _turns(threads) as pool:
+        # Each agent grounds its own program as it is built: on the pool, at the same time.
+        built = pool.map(build, mission.uavs) if pool is not None else map(build, mission.uavs)
+        agents: dict[str, Agent | BlindAgent] = dict(zip(mission.uavs, built, strict=True))
         while True:
             state = world.state
             active = [u for u in mission.uavs if state.uavs[u].status == "active"]
