@@ -191,6 +191,27 @@ def test_an_observation_the_last_model_did_not_predict_is_checked_by_the_solver(
     assert [c.step for c in agent.reasoner.calls if c.function == "unexpected"][:2] == [0, 3]
 
 
+def test_a_history_that_contradicts_itself_is_diagnosed_without_a_second_check():
+    agent, decisions = _fly_the_line([Event(3, "fail", ("r1",))], 4)
+    assert decisions[3].explanation == ("break(r1)",)
+    # The failed reality check's unsat core needs none of the plan's assumptions, so
+    # the history is inconsistent (no second "unexpected" call); and the model of
+    # the explanation lacks t1 at the base, so goal_achieved needs no call either.
+    at_3 = [c.function for c in agent.reasoner.calls if c.step == 3]
+    assert at_3 == ["unexpected", "expect", "explain", "locate", "compute_plan"]
+
+
+def test_a_plan_that_fails_on_its_own_leaves_the_history_to_be_checked():
+    m = _line_mission()
+    path = tuple((x, 0) for x in range(7))
+    r = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path})
+    r.observe(GroundTruth(m).observe("u1"))
+    # (5, 0) is five moves away: the plan fails, the history is fine.
+    assert r.plan_holds(0, {1: (5, 0)}, None) is False
+    assert r.consistent(0) is True
+    assert [c.function for c in r.calls] == ["unexpected", "unexpected"]
+
+
 def test_the_domain_is_ground_only_as_far_as_needed_and_extended_for_a_longer_plan():
     m = _line_mission()
     path = tuple((x, 0) for x in range(7))

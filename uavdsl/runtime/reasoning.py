@@ -136,6 +136,8 @@ class Explanation:
     hypotheses: tuple[Hypothesis, ...]
     cost: int
     optimal: bool
+    unfinished: bool = False
+    """In the model found, the base lacks a picture at the step explained."""
 
 
 @dataclass(frozen=True)
@@ -228,6 +230,9 @@ class _Result:
     status: Status
     symbols: tuple[clingo.Symbol, ...]
     cost: tuple[int, ...]
+    core: frozenset[int] = frozenset()
+    """On ``unsat`` under assumptions: the atoms of the assumptions (and externals) that
+    the solver's final conflict needed, as clingo's program literals."""
 
     @property
     def has_model(self) -> bool:
@@ -301,6 +306,8 @@ class Reasoner:
         self._symbols: dict[Hypothesis, tuple[clingo.Symbol, int]] = {}
         self._counter_step = -1
         self._counter_model = False
+        self._inconsistent: tuple[int, int] | None = None
+        """(version, step) at which :meth:`plan_holds` found the history itself inconsistent."""
         self._literals: dict[int, tuple[ObservedLiteral, ...]] = {}
         self._tried: dict[int, Point] = {}
         self._witness: tuple[int, frozenset[clingo.Symbol]] | None = None
@@ -432,11 +439,21 @@ class Reasoner:
         return frozenset(pairs)
 
     def accept(self, explanation: Explanation, now: int) -> None:
-        """Make ``explanation`` (found by :meth:`explain` at ``now``) part of the history."""
+        """Make ``explanation`` (found by :meth:`explain` at ``now``) part of the history.
+
+        The model that explain found is one of the history with this explanation
+        up to ``now`` (its exogenous actions are the explanation's, and the frozen
+        moves from ``now`` on change nothing at ``now``): when the base lacks a
+        picture at ``now`` in it, that settles ``goal_achieved(now)`` without a call.
+        On the unreliable network goal_achieved also assumes custody (transfer.lp),
+        which explain does not, so there the call is made.
+        """
         self._counter_step = -1
         self._version += 1
         self._explained_at = now
         self._accepted = tuple(self._symbols[h] for h in explanation.hypotheses)
+        if explanation.unfinished and not _lossy(self.mission):
+            self._counter_step, self._counter_model = now, True
 
     # -- calls ------------------------------------------------------------------
 
@@ -541,6 +558,11 @@ class Reasoner:
             if not finished:
                 handle.cancel()
             result = handle.get()
+            core = (
+                frozenset(abs(lit) for lit in handle.core())
+                if result.unsatisfiable
+                else frozenset()
+            )
         conflicts = int(ctl.statistics["solving"]["solvers"]["conflicts"])
         if not finished:
             status: Status = "timeout-model" if found else "timeout"
@@ -555,7 +577,7 @@ class Reasoner:
             self.calls.append(
                 CallStats(function, now, time.perf_counter() - t0, status, ground, conflicts)
             )
-        return _Result(status, symbols, cost)
+        return _Result(status, symbols, cost, core)
 
     @property
     def stop_reason(self) -> str:
@@ -568,7 +590,13 @@ class Reasoner:
         return "ended"
 
     def consistent(self, now: int) -> bool | None:
-        """Whether the history is explained by the accepted explanation; ``None`` on timeout."""
+        """Whether the history is explained by the accepted explanation; ``None`` on timeout.
+
+        When :meth:`plan_holds` just failed at ``now`` without needing the plan to
+        fail, the answer is known without a call.
+        """
+        if self._inconsistent == (self._version, now):
+            return False
         r = self._solve("unexpected", now, self._externals(now), optimize=False)
         if r.stopped:
             return None
@@ -614,7 +642,30 @@ class Reasoner:
             self._counter_model = clingo.Function("unfinished", [_num(now)]) in r.symbols
             self._counter_step = now
             self._witness = (self._version, frozenset(r.symbols))
+        elif self._history_alone(r, assumptions):
+            self._inconsistent = (self._version, now)
         return r.has_model
+
+    def _history_alone(
+        self, result: _Result, assumptions: Sequence[tuple[clingo.Symbol, bool]]
+    ) -> bool:
+        """Whether an unsat ``result`` of :meth:`plan_holds` needed none of its assumptions
+        (the plan's locations and its goal): the history itself is then inconsistent.
+
+        The solver's unsat core names the assumptions its last conflict used; when
+        none is the plan's, the externals alone (the history, the accepted
+        explanation) have no model, which is what :meth:`consistent` would find.
+        """
+        if self._ctl is None or result.status != "unsat":
+            return False
+        atoms = self._ctl.symbolic_atoms
+        planned = set()
+        for sym, _ in assumptions:
+            atom = atoms[sym]
+            if atom is None:
+                return False  # an assumption on an atom the program lacks: no conclusion
+            planned.add(atom.literal)
+        return not planned & result.core
 
     def _witnesses(self, now: int, assumptions: Sequence[tuple[clingo.Symbol, bool]]) -> bool:
         """Whether the last model of :meth:`plan_holds` is still a model of the history.
@@ -684,7 +735,8 @@ class Reasoner:
         hypotheses = tuple(Hypothesis(term_text(a), s) for a, s in occurred)
         self._symbols.update(zip(hypotheses, occurred, strict=True))
         cost = r.cost[0] if r.cost else 0
-        return Explanation(hypotheses, cost, r.status == "optimum")
+        unfinished = clingo.Function("unfinished", [_num(now)]) in r.symbols
+        return Explanation(hypotheses, cost, r.status == "optimum", unfinished)
 
     def goal_achieved(self, now: int) -> bool:
         """True when the base has every picture at ``now`` in every model of the history.
