@@ -18,9 +18,10 @@ so the report is the same, byte for byte, whatever ``jobs`` is.
 from __future__ import annotations
 
 import os
-from collections.abc import Iterator
+from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
+from typing import Any, TypeVar
 
 from uavdsl import limits
 from uavdsl.compile.size import position_cells
@@ -80,6 +81,16 @@ def _turns(jobs: int) -> Iterator[ThreadPoolExecutor | None]:
     finally:
         # On an error or an interrupt, do not start the turns still queued.
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+_T = TypeVar("_T")
+
+
+def _each(
+    pool: ThreadPoolExecutor | None, fn: Callable[..., _T], *args: Iterable[Any]
+) -> Iterator[_T]:
+    """``fn`` over ``args`` on the pool's threads (results in order), or in turn without one."""
+    return pool.map(fn, *args) if pool is not None else map(fn, *args)
 
 
 def _turn(agent: Agent | BlindAgent, observation: Observation, spent: bool) -> Decision:
@@ -223,7 +234,7 @@ def simulate(
     threads = min(available_cores() if jobs is None else jobs, len(mission.uavs)) if replan else 1
     with _turns(threads) as pool:
         # Each agent grounds its own program as it is built: on the pool, at the same time.
-        built = pool.map(build, mission.uavs) if pool is not None else map(build, mission.uavs)
+        built = _each(pool, build, mission.uavs)
         agents: dict[str, Agent | BlindAgent] = dict(zip(mission.uavs, built, strict=True))
         while True:
             state = world.state
@@ -233,7 +244,7 @@ def simulate(
                 [world.observe(u) for u in active],
                 [work >= max_work] * len(active),
             )
-            turns = pool.map(_turn, *turn_args) if pool is not None else map(_turn, *turn_args)
+            turns = _each(pool, _turn, *turn_args)
             decisions: dict[str, Decision] = dict(zip(active, turns, strict=True))
             done.update(u for u, d in decisions.items() if d.done)
             steps.append(_record(state, world.recorder.received, decisions, done))
