@@ -253,7 +253,7 @@ def _near_values(values: list[int], radius: int) -> list[tuple[int, int]]:
 def uav_link_encoding(mission: Mission) -> str:
     """Which encoding of network.lp's links between two UAVs grounds fewer rules: ``pairs``
     or ``offsets`` (:func:`uav_link_facts`); ``none`` for a mission with one UAV."""
-    return _uav_link_facts(mission)[0]
+    return _choose_uav_links(mission)[0]
 
 
 def uav_link_facts(mission: Mission, encoding: str | None = None) -> str:
@@ -272,7 +272,7 @@ def uav_link_facts(mission: Mission, encoding: str | None = None) -> str:
     return w.text()
 
 
-def _uav_link_facts(
+def _choose_uav_links(
     mission: Mission, encoding: str | None = None
 ) -> tuple[str, list[int], list[int], dict[int, list[int]]]:
     """The encoding (chosen when ``None``: ``none`` for one UAV), the sorted distinct x and
@@ -310,7 +310,7 @@ def _uav_link_facts(
 
 
 def _uav_links(w: _FactWriter, mission: Mission, encoding: str | None = None) -> None:
-    encoding, xs, ys, in_range = _uav_link_facts(mission, encoding)
+    encoding, xs, ys, in_range = _choose_uav_links(mission, encoding)
     if encoding == "none":
         w.comment("no links between UAVs: the mission has one UAV")
         w.blank()

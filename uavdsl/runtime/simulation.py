@@ -71,7 +71,8 @@ def available_cores() -> int:
 
 @contextmanager
 def _turns(jobs: int) -> Iterator[ThreadPoolExecutor | None]:
-    """A pool of ``jobs`` threads for the agents' turns, or ``None`` to take them in turn."""
+    """A pool of ``jobs`` threads that builds the agents and runs their turns, or ``None``
+    to do both one agent after the other."""
     if jobs <= 1:
         yield None
         return
