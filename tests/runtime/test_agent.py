@@ -6,6 +6,8 @@ import ast
 import gc
 from pathlib import Path
 
+import clingo
+
 import uavdsl.runtime.agent as agent_module
 import uavdsl.runtime.reasoning as reasoning_module
 from tests.support.missions import tiny_mission
@@ -210,6 +212,20 @@ def test_a_plan_that_fails_on_its_own_leaves_the_history_to_be_checked():
     assert r.plan_holds(0, {1: (5, 0)}, None) is False
     assert r.consistent(0) is True
     assert [c.function for c in r.calls] == ["unexpected", "unexpected"]
+
+
+def test_a_call_about_the_history_fixes_the_future_and_a_plan_check_does_not():
+    m = _line_mission()
+    path = tuple((x, 0) for x in range(7))
+    r = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path})
+    r.observe(GroundTruth(m).observe("u1"))
+    moved = [(clingo.parse_term("h(at(u1,(1,0)),1)"), True)]
+    # explain, expect, locate, goal_achieved and consistent: the agent stays after now
+    # (agent.lp's still/1), so the solver has no future to search ...
+    past = r._solve("unexpected", 0, r._externals(0), optimize=False, assumptions=moved)
+    assert past.status == "unsat"
+    # ... while plan_holds checks a plan that flies on.
+    assert r.plan_holds(0, {1: (1, 0), 2: (2, 0)}, None) is True
 
 
 def test_the_domain_is_ground_only_as_far_as_needed_and_extended_for_a_longer_plan():

@@ -467,8 +467,15 @@ class Reasoner:
         goal: bool = False,
         locating: bool = False,
         heed_now: bool = True,
+        ahead: bool = False,
     ) -> dict[clingo.Symbol, bool]:
         want: dict[clingo.Symbol, bool] = {}
+        if not ahead:
+            # agent.lp's still/1: nothing after now matters to this call, so the
+            # agent and the UAVs that move unpredictably stay from now on.
+            for s in range(now, self.bound):
+                want[clingo.Function("still", [_num(s)])] = True
+                want[clingo.Function("frozen", [_num(s)])] = True
         if explaining:
             for s in range(-1, now):
                 want[clingo.Function("explaining", [_num(s)])] = True
@@ -636,7 +643,11 @@ class Reasoner:
             self.witnessed += 1
             return True
         r = self._solve(
-            "unexpected", now, self._externals(now), optimize=False, assumptions=assumptions
+            "unexpected",
+            now,
+            self._externals(now, ahead=True),
+            optimize=False,
+            assumptions=assumptions,
         )
         if r.stopped:
             return None

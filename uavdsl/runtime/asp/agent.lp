@@ -94,14 +94,27 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 % compute_plan chooses new ones in replan.lp).
 { o(move(U,M),t-1) : move_ok(U,M,t-1) } 1 :- me(U).
 
+% still(S) is on for the steps from now on in every call but the reality check
+% of a plan (plan_holds): explain, expect, locate, goal_achieved and the plain
+% consistency check ask about the history up to now only, and nothing after
+% now changes an answer about it (the agent's future moves, and those of a UAV
+% that moves unpredictably, have no effect before they happen). Fixed, the
+% agent stays and such a UAV stays (frozen below), so the steps ahead follow by
+% propagation alone, and the solver no longer searches futures that change
+% nothing (on the bench's mission of 144 locations, the diagnoses need 3.6x
+% fewer conflicts; docs/performance.md).
+#external still(t-1).
+:- still(t-1), me(U), o(move(U,_),t-1).
+
 % A pair found blocked before (did(S), see below) stays blocked: the same rule
 % as in did(s), for the steps ground after the history part of S was added.
 :- o(block(L,M),S), me(U), o(move(U,M),t-1), h(at(U,L),t-1), S < t-1.
 :- o(block(L,M),S), me(U), o(move(U,L),t-1), h(at(U,M),t-1), S < t-1.
 
-% frozen(S) is on from the current step on (never while explaining): a UAV
-% that moved unpredictably is assumed to stay where it is from now on; its
-% moves in the history are what the accepted explanation allows.
+% frozen(S) is on from the current step on (while explaining, only with
+% still(S), after now): a UAV that moved unpredictably is assumed to stay where
+% it is from now on; its moves in the history are what the accepted
+% explanation allows.
 #external frozen(t-1).
 :- frozen(t-1), wild_move(V,t-1).
 
