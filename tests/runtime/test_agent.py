@@ -193,6 +193,16 @@ def test_an_observation_the_last_model_did_not_predict_is_checked_by_the_solver(
     assert [c.step for c in agent.reasoner.calls if c.function == "unexpected"][:2] == [0, 3]
 
 
+def test_a_new_plan_that_goes_as_predicted_needs_no_reality_check_at_the_next_steps():
+    agent, decisions = _fly_the_line([Event(3, "fail", ("r1",))], 8)
+    assert decisions[3].replanned
+    # The new plan's model (replan.lp) predicted steps 4-7 as they came: it answers
+    # their reality checks, as the model of the last check does at ordinary steps.
+    checks = [c.step for c in agent.reasoner.calls if c.function == "unexpected"]
+    assert checks == [0, 3] and agent.reasoner.witnessed == 6
+    assert [d.move_to for d in decisions[3:]] == [(4, 0), (5, 0), (6, 0), (5, 0), (4, 0)]
+
+
 def test_a_history_that_contradicts_itself_is_diagnosed_without_a_second_check():
     agent, decisions = _fly_the_line([Event(3, "fail", ("r1",))], 4)
     assert decisions[3].explanation == ("break(r1)",)

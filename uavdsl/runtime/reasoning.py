@@ -246,6 +246,16 @@ class _Result:
         return self.status in ("budget", "timeout")
 
 
+def _from_now(symbols: Sequence[clingo.Symbol], now: int) -> frozenset[clingo.Symbol]:
+    """replan.lp's ``h(F,S)`` and ``unfinished(S)`` at the history's steps (S + ``now``)."""
+    out = set()
+    for sym in symbols:
+        if sym.match("h", 2) or sym.match("unfinished", 1):
+            *args, step = sym.arguments
+            out.add(clingo.Function(sym.name, [*args, _num(now + symbol_int(step))]))
+    return frozenset(out)
+
+
 def _delivers_all(result: _Result, mission: Mission) -> bool:
     return sum(1 for s in result.symbols if s.match("received", 2)) == len(mission.targets)
 
@@ -313,7 +323,8 @@ class Reasoner:
         self._literals: dict[int, tuple[ObservedLiteral, ...]] = {}
         self._tried: dict[int, Point] = {}
         self._witness: tuple[int, frozenset[clingo.Symbol]] | None = None
-        """The last model found by :meth:`plan_holds`: (version, its shown atoms)."""
+        """The last model found by :meth:`plan_holds` or by :meth:`compute_plan`'s plan
+        (version, its shown atoms)."""
         self._version = 0
         """Bumped whenever the program or its externals change other than by new history."""
         self.witnessed = 0
@@ -689,6 +700,12 @@ class Reasoner:
         what it assumed, and it predicted every literal observed at ``now``: every
         constraint of the new history parts then holds in it. Most steps of a
         mission go as planned, so this saves the solver call of most reality checks.
+
+        After a new plan the witness is the plan's own model: the located model of
+        the history up to the step planned from, continued by replan.lp's model of
+        the plan, which is a model of the history program on the ideal network
+        (same domain, the others as the mission plan or the explanation says; on
+        the unreliable network replan.lp is more pessimistic than the history).
         """
         if self._witness is None or now not in self._literals:
             return False
@@ -811,11 +828,17 @@ class Reasoner:
             for sym in located.symbols
             if sym.match("received", 2) and symbol_int(sym.arguments[1]) <= now
         }
+        me = name_term(self.uav)
         for sym in r.symbols:
-            if sym.match("h", 2):  # replan.lp shows only the agent's own locations
-                at[now + symbol_int(sym.arguments[1])] = symbol_point(sym.arguments[0].arguments[1])
+            if sym.match("h", 2) and sym.arguments[0].match("at", 2):
+                if sym.arguments[0].arguments[0] == me:
+                    at[now + symbol_int(sym.arguments[1])] = symbol_point(
+                        sym.arguments[0].arguments[1]
+                    )
             elif sym.match("received", 2) and symbol_int(sym.arguments[1]) > 0:
                 received[symbol_name(sym.arguments[0])] = now + symbol_int(sym.arguments[1])
+        if not _lossy(self.mission):
+            self._witness = (self._version, _from_now(r.symbols, now))
         path = tuple(at[s] for s in range(now, now + steps + 1))
         # Trailing stays carry no information: the UAV stays where its path ends.
         end = len(path)

@@ -66,7 +66,16 @@ o(move(V,M),t-1) :- planned_move(V,M,t-1).
 
 #program check(t).
 
-#show h(at(U,L),t) : h(at(U,L),t), me(U).
+% What the plan predicts the agent will observe, as agent.lp shows it: the
+% agent's own locations are its plan, and on the ideal network the model is one
+% of the history program too, which reasoning.py keeps to answer the next
+% reality checks without a solver call (Reasoner.plan_holds).
+#show h(at(V,L),t) : h(at(V,L),t), uav(V).
+#show h(in_contact(U,N),t) : h(in_contact(U,N),t), me(U).
+#show h(has(N,T),t) : h(has(N,T),t), me(N).
+#show h(has(B,T),t) : h(has(B,T),t), base(B).
+#show h(down(U),t) : h(down(U),t), me(U).
+#show unfinished(t) : unfinished(t).
 
 % Redundant (as in planning.lp): the agent stands at exactly one location at
 % each step, which lets the solver conclude "not there" everywhere else as
