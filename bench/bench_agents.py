@@ -21,12 +21,17 @@ budget or the wall-clock safety net stopped. Rows:
 function, the largest number of conflicts a call needed: the measurement behind
 ``uavdsl.runtime.reasoning.CONFLICT_BUDGET``.
 
-    python bench/bench_agents.py [--quick] [--budgets] [--jobs N]
+``--functions N`` instead simulates one scale instance of N locations (64, 81,
+100, 144) with one thread and prints, per reasoning function, its calls,
+seconds, conflicts and budget hits: where the time goes.
+
+    python bench/bench_agents.py [--quick] [--budgets] [--functions N] [--jobs N]
 
 ``--quick`` runs only the first scale instance. ``--jobs`` is how many agents
 reason at the same time (default: one per core); the first scale instance also
 runs with one, and the ratio of the two wall times is printed. Writes
-bench/results/agents.json (or bench/results/agent-budgets.json).
+bench/results/agents.json (or bench/results/agent-budgets.json,
+bench/results/agent-functions-N.json).
 """
 
 from __future__ import annotations
@@ -61,6 +66,14 @@ SCALE = [
     Instance(4, 8, 12, horizon=44),
 ]
 """The scale family: 64, 100 and 144 locations (the issue: 65 locations, 3 UAVs, 7 targets)."""
+
+BY_LOCATIONS = {
+    64: SCALE[0],
+    81: Instance(4, 8, 9, horizon=36),
+    100: SCALE[1],
+    144: SCALE[2],
+}
+"""``--functions``'s instances, by their number of locations (81: between the family's)."""
 
 FAIL_AT = 6
 
@@ -157,6 +170,54 @@ def budgets() -> None:
     out.write_text(json.dumps(doc, indent=2) + "\n")
 
 
+def functions(locations: int) -> None:
+    """Where one scale instance's reasoning goes, per function, with one thread.
+
+    Conflicts and calls are deterministic; compare seconds only between runs made
+    side by side.
+    """
+    spec = BY_LOCATIONS[locations]
+    mission, plan = scale_mission(spec)
+    c0 = time.process_time()
+    report = simulate(mission, plan, jobs=1)
+    cpu = time.process_time() - c0
+    per: dict[str, dict[str, float]] = defaultdict(
+        lambda: {"calls": 0, "seconds": 0.0, "conflicts": 0, "budget_hits": 0}
+    )
+    for agent in report.agents.values():
+        for c in agent.calls:
+            row = per[c.function]
+            row["calls"] += 1
+            row["seconds"] += c.seconds
+            row["conflicts"] += c.conflicts
+            row["budget_hits"] += c.stopped_by == "budget"
+    explanations = sum(len(a.explanations) for a in report.agents.values())
+    replans = sum(a.replans for a in report.agents.values())
+    print(
+        f"{spec.label}: cpu {cpu:.1f} s, length {report.metrics.length}, "
+        f"{explanations} explanations, {replans} new plans"
+    )
+    print("function | calls | seconds | conflicts | budget hits")
+    for function, row in sorted(per.items()):
+        print(
+            f"{function} | {row['calls']} | {row['seconds']:.1f} | {row['conflicts']} | "
+            f"{row['budget_hits']}"
+        )
+    out = ROOT / "bench" / "results" / f"agent-functions-{locations}.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    doc = {
+        "mission": spec.label,
+        "cpu_s": round(cpu, 3),
+        "length": report.metrics.length,
+        "explanations": explanations,
+        "replans": replans,
+        "functions": {
+            f: {**row, "seconds": round(row["seconds"], 3)} for f, row in sorted(per.items())
+        },
+    }
+    out.write_text(json.dumps(doc, indent=2) + "\n")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="only the first scale instance")
@@ -164,9 +225,18 @@ def main() -> None:
     parser.add_argument(
         "--jobs", type=int, default=None, help="agents reasoning at once (default: cores)"
     )
+    parser.add_argument(
+        "--functions",
+        type=int,
+        choices=sorted(BY_LOCATIONS),
+        help="one scale instance (by locations), one thread: calls per reasoning function",
+    )
     args = parser.parse_args()
     if args.budgets:
         budgets()
+        return
+    if args.functions is not None:
+        functions(args.functions)
         return
     mission = load_checked(ROOT / "missions" / "relay_failure.mission")
     plan = plan_mission(mission, "aware").plan
