@@ -74,11 +74,10 @@ CONFLICT_BUDGET = 20_000
 Measured on the bundled missions (``python bench/bench_agents.py --budgets``): no call
 needs more than 736 conflicts (relay_failure_geo's compute_plan), so a call that meets
 this budget is one the bundled missions never make. On the bench's generated missions
-of 81 to 144 locations with 4 UAVs a few calls meet it (2 to 4 a run; at 144 locations,
-diagnoses of long histories in which three UAVs are explained as unpredictable). A call
-stopped by it ends
-the same way on every machine and under any load: its best answer so far is used,
-as after a wall-clock timeout, and the run stays reproducible."""
+of 81 to 144 locations with 4 UAVs a run has 0 to 3 calls that meet it: diagnoses of
+long histories in which several UAVs are explained as unpredictable. A call stopped by
+it ends the same way on every machine and under any load: its best answer so far is
+used, as after a wall-clock timeout, and the run stays reproducible."""
 
 SAFETY_NET_SECONDS = 30.0
 """The default wall-clock limit per call: only a safety net behind the conflict budget.
