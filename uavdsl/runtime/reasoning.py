@@ -6,7 +6,7 @@
 its plans need. The history then grows by small program parts: ``observed(s)``
 with the ``obs/3`` facts of step ``s`` and ``did(s)`` with its ``hpd/2`` fact.
 Each call only switches externals (``explaining/1``, ``accepted/2``,
-``goal_check/1``, ``locating``, ``heed/1``) and solves:
+``goal_check/1``, ``locating``, ``heed/1``, ``still/1``) and solves:
 
 - :meth:`Reasoner.consistent` -- the negation of the paper's ``unexpected``:
   is the history a model of the domain with the accepted explanation and the

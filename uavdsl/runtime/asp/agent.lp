@@ -20,7 +20,9 @@
 %   locating       compute_plan's first call: a model in which the others
 %                  move only where the observations force it (a domain
 %                  heuristic), whose state at now(S) is read back;
-%   now(S)         S is the current step (the believed state is shown).
+%   now(S)         S is the current step (the believed state is shown);
+%   still(S)       S is now or later, in every call but plan_holds: the
+%                  agent makes no move then (see step(t)).
 % compute_plan itself runs on a program of its own, replan.lp, which starts
 % from that state.
 
