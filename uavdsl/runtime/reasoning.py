@@ -829,11 +829,9 @@ class Reasoner:
         }
         me = name_term(self.uav)
         for sym in r.symbols:
-            if sym.match("h", 2) and sym.arguments[0].match("at", 2):
-                if sym.arguments[0].arguments[0] == me:
-                    at[now + symbol_int(sym.arguments[1])] = symbol_point(
-                        sym.arguments[0].arguments[1]
-                    )
+            fluent = sym.arguments[0] if sym.match("h", 2) else None
+            if fluent is not None and fluent.match("at", 2) and fluent.arguments[0] == me:
+                at[now + symbol_int(sym.arguments[1])] = symbol_point(fluent.arguments[1])
             elif sym.match("received", 2) and symbol_int(sym.arguments[1]) > 0:
                 received[symbol_name(sym.arguments[0])] = now + symbol_int(sym.arguments[1])
         if not _lossy(self.mission):
