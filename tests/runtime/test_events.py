@@ -38,6 +38,16 @@ def test_abort_is_explained_and_the_other_uav_takes_over(runs):
     assert smart.success and not blind.success
 
 
+def test_an_event_is_dated_as_late_as_the_observations_allow(runs):
+    smart, _ = runs["uav_abort"]
+    # u1 loses sight of u2 after step 2 and learns at step 5 that it stopped; aborting
+    # at 2 or at 3 explains that equally well, and the later date is the one chosen:
+    # until its observations say otherwise, the agent assumes u2 flew its plan.
+    # (The earlier date would have u2 halted at (3, 0), where u1 later fails to see it.)
+    [explanation] = smart.agents["u1"].explanations
+    assert (explanation.step, explanation.occurrences) == (5, ("o(aborted(u2),3)",))
+
+
 def test_a_lost_uav_is_explained_and_the_mission_still_succeeds(runs):
     smart, blind = runs["uav_lost"]
     explained = _hypotheses(smart, "u2")

@@ -158,6 +158,19 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 #minimize{ 1@9,aborted(V),t : o(aborted(V),t-1), explaining(t-1) }.
 #minimize{ 2@9,unpredictable(V),t : o(unpredictable(V),t-1), explaining(t-1) }.
 
+% Among equally simple explanations (and, on the unreliable network, equally
+% few lost transfers: transfer.lp's level 8), the one in which the world goes
+% as planned for as long as the observations allow. Every step up to now at
+% which a node is down (h(down(N),S)), or another UAV has aborted or moves
+% unpredictably, costs 1. So o(break(N),S), o(aborted(V),S) and
+% o(unpredictable(V),S) get the latest S the observations allow, and
+% o(repair(N),S) the earliest. The agent assumes that the world went as
+% planned until it saw otherwise (as for the others' moves), and the dates no
+% longer depend on which of the equally cheap models the solver meets first.
+#minimize{ 1@7,down(N),t : h(down(N),t), explaining(t-1) }.
+#minimize{ 1@7,halted(V),t : halted(V,t-1), explaining(t-1) }.
+#minimize{ 1@7,wild(V),t : wild(V,t-1), explaining(t-1) }.
+
 % ---------------------------------------------------------------------------
 #program observed(s).
 
