@@ -209,8 +209,17 @@ def test_a_history_that_contradicts_itself_is_diagnosed_without_a_second_check()
     # The failed reality check's unsat core needs none of the plan's assumptions, so
     # the history is inconsistent (no second "unexpected" call); and the model of
     # the explanation lacks t1 at the base, so goal_achieved needs no call either.
+    # What the agent expected at 3 is the last check's model (see below).
     at_3 = [c.function for c in agent.reasoner.calls if c.step == 3]
-    assert at_3 == ["unexpected", "expect", "explain", "locate", "compute_plan"]
+    assert at_3 == ["unexpected", "explain", "locate", "compute_plan"]
+
+
+def test_what_the_agent_expected_is_read_from_the_model_of_its_last_check():
+    agent, decisions = _fly_the_line([Event(3, "fail", ("r1",))], 4)
+    # The model of step 2's check predicted step 3, contact with r1 included: the
+    # expectation needs no "expect" call, and names what an "expect" call named.
+    assert not [c for c in agent.reasoner.calls if c.function == "expect"]
+    assert decisions[3].unexpected == ("obs(in_contact(u1,r1),false,3)",)
 
 
 def test_a_plan_that_fails_on_its_own_leaves_the_history_to_be_checked():

@@ -12,7 +12,8 @@ Each call only switches externals (``explaining/1``, ``accepted/2``,
   is the history a model of the domain with the accepted explanation and the
   others following the mission plan?
 - :meth:`Reasoner.expected` -- what the agent expected to observe at a step
-  (the observations of that step set aside), to name the unexpected ones;
+  (the observations of that step set aside), to name the unexpected ones; the
+  last model found answers it when it is still one of that history;
 - :meth:`Reasoner.explain` -- the minimal set of exogenous actions that makes
   the history consistent again;
 - :meth:`Reasoner.goal_achieved` -- does the base have every picture in every
@@ -706,19 +707,10 @@ class Reasoner:
         (same domain, the others as the mission plan or the explanation says; on
         the unreliable network replan.lp is more pessimistic than the history).
         """
-        if self._witness is None or now not in self._literals:
-            return False
-        version, shown = self._witness
-        if version != self._version:
+        shown = self._witness_upto(now)
+        if shown is None or now not in self._literals:
             return False
         if any((sym in shown) != value for sym, value in assumptions):
-            return False
-        here = next(f[2] for f, v in self._literals[now] if v and f[0] == "at" and f[1] == self.uav)
-        before = self._literals.get(now - 1)
-        tried = self._tried.get(now - 1)
-        if tried is not None and tried != here:
-            return False  # a refused move: the model has the move, the history does not
-        if tried is None and before is not None and (("at", self.uav, here), True) not in before:
             return False
         step = _num(now)
         for fluent, value in self._literals[now]:
@@ -728,19 +720,51 @@ class Reasoner:
         self._counter_step = now
         return True
 
+    def _witness_upto(self, now: int) -> frozenset[clingo.Symbol] | None:
+        """The last model's shown atoms when it is a model of the history up to ``now``
+        with the observations of ``now`` set aside, else ``None``.
+
+        It is when nothing but history was added since it was found (same version)
+        and its own move during ``now - 1`` is the one the agent attempted (the
+        history's ``hpd``): from where the agent was observed at ``now - 1`` to the
+        location it tried, or nowhere.
+        """
+        if self._witness is None:
+            return None
+        version, shown = self._witness
+        before = self._literals.get(now - 1)
+        if version != self._version or before is None:
+            return None
+        was = next(f[2] for f, v in before if v and f[0] == "at" and f[1] == self.uav)
+        went = self._tried.get(now - 1, was)
+        me = name_term(self.uav)
+        for where, step in ((was, now - 1), (went, now)):
+            at = clingo.Function("at", [me, point_term(where)])
+            if clingo.Function("h", [at, _num(step)]) not in shown:
+                return None
+        return shown
+
     def expected(
         self, now: int, literals: Sequence[ObservedLiteral]
     ) -> tuple[ObservedLiteral, ...]:
-        """The observed literals of ``now`` that differ from what the agent expected at ``now``."""
-        r = self._solve("expect", now, self._externals(now, heed_now=False), optimize=False)
-        if not r.has_model:
-            return ()
-        held = {
-            sym.arguments[0]
-            for sym in r.symbols
-            if sym.match("h", 2) and sym.arguments[1] == _num(now)
-        }
-        return tuple((f, v) for f, v in literals if (fluent_symbol(f) in held) != v)
+        """The observed literals of ``now`` that differ from what the agent expected at ``now``.
+
+        The last model, when it is one of the history up to ``now`` without the
+        observations of ``now`` (:meth:`_witness_upto`), is what the agent expected:
+        after a failed reality check it usually is, and it saves the call.
+        """
+        step = _num(now)
+        shown = self._witness_upto(now)
+        if shown is None:
+            r = self._solve("expect", now, self._externals(now, heed_now=False), optimize=False)
+            if not r.has_model:
+                return ()
+            shown = frozenset(r.symbols)
+        return tuple(
+            (f, v)
+            for f, v in literals
+            if (clingo.Function("h", [fluent_symbol(f), step]) in shown) != v
+        )
 
     def explain(self, now: int) -> Explanation | None:
         """The cheapest exogenous actions before ``now`` that make the history consistent."""
