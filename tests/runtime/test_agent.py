@@ -247,17 +247,19 @@ def test_a_call_about_the_history_fixes_the_future_and_a_plan_check_does_not():
     assert r.plan_holds(0, {1: (1, 0), 2: (2, 0)}, None) is True
 
 
-def test_the_domain_is_ground_only_as_far_as_needed_and_extended_for_a_longer_plan():
+def test_the_history_is_ground_only_as_far_as_its_checks_need_and_a_plan_looks_further():
     m = _line_mission()
     path = tuple((x, 0) for x in range(7))
     r = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path}, bound=0)
-    assert r.bound < m.horizon
     world = GroundTruth(m)
     r.observe(world.observe("u1"))
     outcome = r.compute_plan(0)
-    # Six moves are needed: more steps than the first grounding had, so it grew.
+    # Six moves are needed, more than the history holds: the plan's own program
+    # looks further, and the history grows only when a check needs it.
     assert outcome is not None and outcome.reaches_goal and outcome.received == {"t1": 6}
-    assert r.bound >= 6
+    assert r.bound == 1 < r.plan_bound
+    assert r.plan_holds(0, dict(enumerate(outcome.path)), 6) is True
+    assert r.bound == 7
 
 
 def test_a_new_plan_starts_from_the_state_now_and_reports_steps_of_the_mission():

@@ -64,7 +64,7 @@ def test_every_bundled_mission_is_within_the_agents_limit():
         assert agent_cells(load_checked(path)) <= limits.MAX_AGENT_CELLS, path.name
 
 
-_WORK = 60_000
+_WORK = 30_000
 
 
 @pytest.fixture(scope="module")

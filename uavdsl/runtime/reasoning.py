@@ -187,8 +187,14 @@ def _num(n: int) -> clingo.Symbol:
 
 _TRUE, _FALSE = clingo.Function("true"), clingo.Function("false")
 
-_GROUND_MARGIN = 6
-"""Steps ground beyond the furthest step the agent needs (its current plan's end, now + 1)."""
+_PLAN_MARGIN = 6
+"""Steps a new plan's first program looks beyond the furthest step the agent needs (its
+current plan's end, now + 1): room for a plan a little longer than the current one."""
+_HISTORY_MARGIN = 1
+"""Steps the history program is ground beyond the furthest step its calls need (now + 1,
+the current plan's goal step). Every call costs in proportion to the program's size,
+the steps ahead included (clasp updates and prepares the whole program for each
+solve), so the history holds no more future than its reality check reads."""
 
 
 def _lossy(mission: Mission) -> bool:
@@ -224,7 +230,7 @@ def lookahead(mission: Mission) -> int:
     """
     home = mission.position[mission.base]
     farthest = max(earliest_arrival(mission, [home]).values(), default=0)
-    return 2 * farthest + _GROUND_MARGIN
+    return 2 * farthest + _PLAN_MARGIN
 
 
 @dataclass(frozen=True)
@@ -286,11 +292,14 @@ class Reasoner:
         self.seed = seed
         self.reuse = reuse
         self.horizon = mission.horizon
-        self.bound = (
-            self.horizon if bound is None else max(1, min(bound + _GROUND_MARGIN, self.horizon))
-        )
-        """The last step ground so far: ``bound`` (the furthest step the agent expects to
-        need, e.g. the mission plan's length) plus a margin; :meth:`ensure` extends it."""
+        needed = self.horizon if bound is None else bound
+        self.bound = max(1, min(needed + _HISTORY_MARGIN, self.horizon))
+        """The history program's last step ground so far: ``bound`` (the furthest step
+        the agent expects to need, e.g. the mission plan's length) plus a step;
+        :meth:`ensure` extends it."""
+        self.plan_bound = max(1, min(needed + _PLAN_MARGIN, self.horizon))
+        """The last step a new plan's first program holds, extended by :meth:`ensure`
+        with a wider margin than the history."""
         self.lookahead = lookahead(mission)
         """How far beyond ``now`` a plan may look: never further than the horizon."""
         self.calls: list[CallStats] = []
@@ -322,11 +331,12 @@ class Reasoner:
         """(version, step) at which :meth:`plan_holds` found the history itself inconsistent."""
         self._literals: dict[int, tuple[ObservedLiteral, ...]] = {}
         self._tried: dict[int, Point] = {}
-        self._witness: tuple[int, frozenset[clingo.Symbol]] | None = None
+        self._witness: tuple[int, int, frozenset[clingo.Symbol]] | None = None
         """The last model found by :meth:`plan_holds` or by :meth:`compute_plan`'s plan
-        (version, its shown atoms)."""
+        (version, the last step it covers, its shown atoms)."""
         self._version = 0
-        """Bumped whenever the program or its externals change other than by new history."""
+        """Bumped whenever the program or its externals change other than by new history
+        or new steps ahead (a model that covers those steps is a model of them)."""
         self.witnessed = 0
         """Reality checks answered by the last model, without a solver call."""
         self._explained_at = self.horizon
@@ -376,22 +386,25 @@ class Reasoner:
             self._add_part(ctl, name, facts, rules, step)
         return ctl
 
-    def ensure(self, step: int, margin: int = 0) -> None:
-        """Ground the domain at least to ``step`` (plus ``margin`` steps), never past the horizon.
+    def ensure(self, step: int) -> None:
+        """Make ``step`` the furthest step needed so far: the history is ground at least to
+        it (plus ``_HISTORY_MARGIN``), a new plan looks at least ``_PLAN_MARGIN`` beyond it;
+        never past the horizon.
 
-        Grounding only as far as the plans need keeps the program small (most
+        Grounding only as far as the calls need keeps the program small (most
         missions end long before their horizon); the steps are added multi-shot,
         so nothing ground before is ground again.
         """
+        if step > self.plan_bound:
+            self.plan_bound = min(self.horizon, step + _PLAN_MARGIN)
         if step <= self.bound or self.bound >= self.horizon:
             return
-        new = min(self.horizon, step + margin)
+        new = min(self.horizon, step + _HISTORY_MARGIN)
         if self._ctl is not None:
             t0 = time.perf_counter()
             self._ctl.ground(_steps(self.bound + 1, new))
             self.ground_seconds += time.perf_counter() - t0
         self.bound = new
-        self._version += 1
 
     @staticmethod
     def _add_part(ctl: clingo.Control, name: str, facts: str, rules: str, step: int) -> None:
@@ -412,7 +425,7 @@ class Reasoner:
         m = self.mission
         literals = observation.fluents(m.radio_nodes, m.uavs, m.targets, m.base)
         s = observation.step
-        self.ensure(s + 1, _GROUND_MARGIN)
+        self.ensure(s + 1)
         facts = [
             _fact("obs", fluent_symbol(f), _TRUE if v else _FALSE, _num(s)) for f, v in literals
         ]
@@ -637,7 +650,7 @@ class Reasoner:
         missing at ``now``.
         """
         if goal_step is not None:
-            self.ensure(goal_step, _GROUND_MARGIN)
+            self.ensure(goal_step)
         assumptions = [
             (
                 clingo.Function(
@@ -665,7 +678,7 @@ class Reasoner:
         if r.has_model:
             self._counter_model = clingo.Function("unfinished", [_num(now)]) in r.symbols
             self._counter_step = now
-            self._witness = (self._version, frozenset(r.symbols))
+            self._witness = (self._version, self.bound, frozenset(r.symbols))
         elif self._history_alone(r, assumptions):
             self._inconsistent = (self._version, now)
         return r.has_model
@@ -724,16 +737,16 @@ class Reasoner:
         """The last model's shown atoms when it is a model of the history up to ``now``
         with the observations of ``now`` set aside, else ``None``.
 
-        It is when nothing but history was added since it was found (same version)
-        and its own move during ``now - 1`` is the one the agent attempted (the
-        history's ``hpd``): from where the agent was observed at ``now - 1`` to the
-        location it tried, or nowhere.
+        It is when nothing but history was added since it was found (same version),
+        it covers every step ground, and its own move during ``now - 1`` is the one
+        the agent attempted (the history's ``hpd``): from where the agent was
+        observed at ``now - 1`` to the location it tried, or nowhere.
         """
         if self._witness is None:
             return None
-        version, shown = self._witness
+        version, extent, shown = self._witness
         before = self._literals.get(now - 1)
-        if version != self._version or before is None:
+        if version != self._version or extent < self.bound or before is None:
             return None
         was = next(f[2] for f, v in before if v and f[0] == "at" and f[1] == self.uav)
         went = self._tried.get(now - 1, was)
@@ -824,7 +837,7 @@ class Reasoner:
         ctl.add("base", [], self._replan_instance(now, located.symbols))
         for module in self._replan_modules:
             ctl.load(str(module))
-        first = self.bound - now
+        first = self.plan_bound - now
         ctl.ground([("base", []), ("check", [_num(0)]), *_steps(1, first)])
         last = clingo.Function("last", [_num(first)])
         ctl.assign_external(last, True)
@@ -859,7 +872,7 @@ class Reasoner:
             elif sym.match("received", 2) and symbol_int(sym.arguments[1]) > 0:
                 received[symbol_name(sym.arguments[0])] = now + symbol_int(sym.arguments[1])
         if not _lossy(self.mission):
-            self._witness = (self._version, _from_now(r.symbols, now))
+            self._witness = (self._version, now + steps, _from_now(r.symbols, now))
         path = tuple(at[s] for s in range(now, now + steps + 1))
         # Trailing stays carry no information: the UAV stays where its path ends.
         end = len(path)
