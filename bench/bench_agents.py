@@ -54,7 +54,7 @@ from bench_planner import Instance, generated_mission  # noqa: E402
 from uavdsl.checks.api import load_checked  # noqa: E402
 from uavdsl.model import Event, Mission  # noqa: E402
 from uavdsl.plan import Plan  # noqa: E402
-from uavdsl.runtime.reasoning import CONFLICT_BUDGET  # noqa: E402
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET  # noqa: E402
 from uavdsl.runtime.simulation import available_cores, simulate  # noqa: E402
 from uavdsl.solve.greedy import greedy_plan  # noqa: E402
 from uavdsl.solve.planner import plan_mission  # noqa: E402
@@ -76,6 +76,9 @@ BY_LOCATIONS = {
 """``--functions``'s instances, by their number of locations (81: between the family's)."""
 
 FAIL_AT = 6
+
+_REPLANNING = ("explain", "date", "compute_plan")
+"""The calls of a diagnosis and its new plan (explain's dating included)."""
 
 
 def scale_mission(spec: Instance) -> tuple[Mission, Plan]:
@@ -104,7 +107,7 @@ def _run(
     report = simulate(mission, plan, reuse=reuse, jobs=jobs)
     total, cpu = time.perf_counter() - t0, time.process_time() - c0
     calls = [c for a in report.agents.values() for c in a.calls]
-    replans = [c.seconds for c in calls if c.function in ("explain", "compute_plan")] or [0.0]
+    replans = [c.seconds for c in calls if c.function in _REPLANNING] or [0.0]
     every = [c.seconds for c in calls] or [0.0]
     return {
         "mission": label,
@@ -160,13 +163,17 @@ def budgets() -> None:
             for c in agent.calls:
                 if c.conflicts >= worst[c.function][0]:
                     worst[c.function] = (c.conflicts, path.stem)
-    print(f"conflict budget per call: {CONFLICT_BUDGET}")
+    print(f"conflict budget per call: {CONFLICT_BUDGET} (the dating: {DATING_BUDGET})")
     print("function | max conflicts | mission")
     for function, (n, where) in sorted(worst.items()):
         print(f"{function} | {n} | {where}")
     out = ROOT / "bench" / "results" / "agent-budgets.json"
     out.parent.mkdir(parents=True, exist_ok=True)
-    doc = {"budget": CONFLICT_BUDGET, "max_conflicts": {f: w[0] for f, w in sorted(worst.items())}}
+    doc = {
+        "budget": CONFLICT_BUDGET,
+        "dating_budget": DATING_BUDGET,
+        "max_conflicts": {f: w[0] for f, w in sorted(worst.items())},
+    }
     out.write_text(json.dumps(doc, indent=2) + "\n")
 
 

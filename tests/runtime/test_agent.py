@@ -211,7 +211,7 @@ def test_a_history_that_contradicts_itself_is_diagnosed_without_a_second_check()
     # the explanation lacks t1 at the base, so goal_achieved needs no call either.
     # What the agent expected at 3 is the last check's model (see below).
     at_3 = [c.function for c in agent.reasoner.calls if c.step == 3]
-    assert at_3 == ["unexpected", "explain", "locate", "compute_plan"]
+    assert at_3 == ["unexpected", "explain", "date", "locate", "compute_plan"]
 
 
 def test_what_the_agent_expected_is_read_from_the_model_of_its_last_check():

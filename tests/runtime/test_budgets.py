@@ -11,7 +11,7 @@ import threading
 from tests.runtime.conftest import bundled
 from uavdsl.runtime.agent import Agent, Decision
 from uavdsl.runtime.observation import Observation
-from uavdsl.runtime.reasoning import CONFLICT_BUDGET
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET
 from uavdsl.runtime.report import trace_lines
 from uavdsl.runtime.simulation import simulate
 
@@ -60,6 +60,9 @@ def test_the_bundled_missions_never_hit_the_budget_and_every_call_counts_its_con
     calls = [c for a in report.agents.values() for c in a.calls]
     assert calls and all(c.stopped_by is None for c in calls)
     assert max(c.conflicts for c in calls) < CONFLICT_BUDGET // 10
+    # The explanation's dating has a budget of its own, far below the others'.
+    dating = [c.conflicts for c in calls if c.function == "date"]
+    assert dating and max(dating) < DATING_BUDGET // 10
     assert report.to_dict()["reproducible"] is True
 
 

@@ -338,9 +338,11 @@ class Agent:
                 notes.append("the plan no longer reaches the goal in any model of the history")
             else:
                 unexpected = tuple(literal_text(lit, n) for lit in r.expected(n, literals))
-                explanation = r.explain(n)
-                if r.calls[-1].stopped_by is not None:
-                    notes.append(f"the diagnosis {r.stop_reason}")
+                first = len(r.calls)
+                explanation = r.explain(n)  # one call, or two with the dating
+                stopped = [c for c in r.calls[first:] if c.stopped_by is not None]
+                if stopped:
+                    notes.append(f"the diagnosis {r.stop_words(stopped[0])}")
                 if explanation is None:
                     r.ignore(n)
                     notes.append(f"no explanation found; observations of step {n} set aside")

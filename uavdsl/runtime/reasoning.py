@@ -50,6 +50,7 @@ from uavdsl.runtime.radio.channel import lossy_spots
 __all__ = [
     "AGENT_MODULE",
     "CONFLICT_BUDGET",
+    "DATING_BUDGET",
     "SAFETY_NET_SECONDS",
     "CallStats",
     "Hypothesis",
@@ -79,6 +80,16 @@ of 81 to 144 locations with 4 UAVs a run has 0 to 3 calls that meet it: diagnose
 long histories in which several UAVs are explained as unpredictable. A call stopped by
 it ends the same way on every machine and under any load: its best answer so far is
 used, as after a wall-clock timeout, and the run stays reproducible."""
+
+DATING_BUDGET = 2_000
+"""Conflicts allowed to explain's second call, which only dates the events found.
+
+The dates make the story canonical but change no event, so they get a budget of
+their own, well below ``CONFLICT_BUDGET``: on the bench's 144-location mission a
+run's dating calls once needed 49 835 conflicts in all, most in a few calls
+about several UAVs explained as unpredictable over long histories. Stopped by it,
+the dates are the best found so far (still an explanation with the fewest events),
+and the story says so at that step."""
 
 SAFETY_NET_SECONDS = 30.0
 """The default wall-clock limit per call: only a safety net behind the conflict budget.
@@ -260,6 +271,23 @@ def _from_now(symbols: Sequence[clingo.Symbol], now: int) -> frozenset[clingo.Sy
             *args, step = sym.arguments
             out.add(clingo.Function(sym.name, [*args, _num(now + symbol_int(step))]))
     return frozenset(out)
+
+
+_EXOGENOUS = ("break", "repair", "aborted", "unpredictable", "block", "lost_transfer")
+"""The exogenous actions of a diagnosis (agent.lp, transfer.lp)."""
+_DATED = ("break", "repair", "aborted", "unpredictable")
+"""Those whose dates explain's second call chooses (agent.lp's ``dated/1``)."""
+_DATING = clingo.Function("dating")
+
+
+def _occurred(symbols: Sequence[clingo.Symbol]) -> list[tuple[clingo.Symbol, int]]:
+    """The exogenous occurrences ``o(A,S)`` of a model, sorted by step then name."""
+    found = [
+        (sym.arguments[0], symbol_int(sym.arguments[1]))
+        for sym in symbols
+        if sym.match("o", 2) and sym.arguments[0].name in _EXOGENOUS
+    ]
+    return sorted(found, key=lambda o: (o[1], term_text(o[0])))
 
 
 def _delivers_all(result: _Result, mission: Mission) -> bool:
@@ -536,7 +564,7 @@ class Reasoner:
         assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
         record: bool = True,
     ) -> _Result:
-        """Switch the externals to ``want`` and solve within the conflict budget.
+        """Switch the externals to ``want`` and solve within the function's conflict budget.
 
         The wall-clock limit (``time_limit``) is only the safety net behind the budget.
         """
@@ -577,7 +605,8 @@ class Reasoner:
         config.solve.opt_mode = "opt" if optimize else "ignore"  # type: ignore[union-attr]
         config.solver.opt_strategy = _OPT_STRATEGY  # type: ignore[union-attr]
         ctl.configuration.solve.models = 0 if optimize else 1  # type: ignore[union-attr]
-        config.solve.solve_limit = f"{self.conflicts},umax"  # type: ignore[union-attr]
+        budget = self.budget(function)
+        config.solve.solve_limit = f"{budget},umax"  # type: ignore[union-attr]
         found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
 
         def on_model(model: clingo.Model) -> None:
@@ -615,10 +644,18 @@ class Reasoner:
     @property
     def stop_reason(self) -> str:
         """How the last call was stopped, in words (for the agents' notes)."""
-        last = self.calls[-1].stopped_by if self.calls else None
-        if last == "budget":
-            return f"hit its conflict budget ({self.conflicts})"
-        if last == "wall-clock":
+        return self.stop_words(self.calls[-1] if self.calls else None)
+
+    def budget(self, function: str) -> int:
+        """The conflicts a call of ``function`` may use: the dating has a smaller budget."""
+        return min(self.conflicts, DATING_BUDGET) if function == "date" else self.conflicts
+
+    def stop_words(self, call: CallStats | None) -> str:
+        """How ``call`` was stopped, in words."""
+        stopped = call.stopped_by if call is not None else None
+        if stopped == "budget" and call is not None:
+            return f"hit its conflict budget ({self.budget(call.function)})"
+        if stopped == "wall-clock":
             return f"hit the wall-clock safety net of {self.time_limit:g} s"
         return "ended"
 
@@ -780,24 +817,28 @@ class Reasoner:
         )
 
     def explain(self, now: int) -> Explanation | None:
-        """The cheapest exogenous actions before ``now`` that make the history consistent."""
-        r = self._solve("explain", now, self._externals(now, explaining=True), optimize=True)
+        """The cheapest exogenous actions before ``now`` that make the history consistent.
+
+        Two calls: ``explain`` finds the fewest events (agent.lp's priority 9, then
+        8); ``date``, with only those events allowed, dates them as late as the
+        observations allow (priority 7), so that the explanation does not depend
+        on which of the equally cheap models the first call met.
+        """
+        want = self._externals(now, explaining=True)
+        r = self._solve("explain", now, want, optimize=True)
         if not r.has_model:
             return None
-        occurred = []
-        for sym in r.symbols:
-            if sym.match("o", 2):
-                action, step = sym.arguments
-                if action.name in (
-                    "break",
-                    "repair",
-                    "aborted",
-                    "unpredictable",
-                    "block",
-                    "lost_transfer",
-                ):
-                    occurred.append((action, symbol_int(step)))
-        occurred.sort(key=lambda o: (o[1], term_text(o[0])))
+        events = {a for a, _ in _occurred(r.symbols) if a.name in _DATED}
+        if events:
+            for event in events:
+                want[clingo.Function("pinned", [event])] = True
+            want[_DATING] = True
+            dated = self._solve("date", now, want, optimize=True)
+            if dated.has_model and dated.cost[:-1] == r.cost[:-1]:
+                # The events are the first call's (its status says whether they are
+                # the fewest); a dating stopped by its budget is told by its call.
+                r = _Result(r.status, dated.symbols, dated.cost)
+        occurred = _occurred(r.symbols)
         hypotheses = tuple(Hypothesis(term_text(a), s) for a, s in occurred)
         self._symbols.update(zip(hypotheses, occurred, strict=True))
         cost = r.cost[0] if r.cost else 0

@@ -41,6 +41,7 @@ CALL_NAMES = {
     "unexpected": "reality check",
     "expect": "expectation check",
     "explain": "explanation",
+    "date": "explanation's dating",
     "goal_achieved": "goal check",
     "compute_plan": "replanning",
 }

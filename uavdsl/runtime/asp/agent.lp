@@ -22,7 +22,9 @@
 %                  heuristic), whose state at now(S) is read back;
 %   now(S)         S is the current step (the believed state is shown);
 %   still(S)       S is now or later, in every call but plan_holds: the
-%                  agent makes no move then (see step(t)).
+%                  agent makes no move then (see step(t));
+%   dating         explain's second call: the events of the explanation
+%                  found are fixed (pinned(E)), only their dates are chosen.
 % compute_plan itself runs on a program of its own, replan.lp, which starts
 % from that state.
 
@@ -38,6 +40,18 @@
 o(break(N),-1) :- accepted(break(N),-1).
 h(down(N),0) :- o(break(N),-1).
 #minimize{ 1@9,break(N),0 : o(break(N),-1), explaining(-1) }.
+
+% The events whose dates a diagnosis chooses (a block is dated by the agent's own
+% try; lost transfers are counted at their own level, transfer.lp). While
+% dating, only the pinned ones may occur, at any step; the diagnosis' #minimize
+% at priority 9 still keeps them as few as the first call found.
+#external dating.
+dated(break(N)) :- node(N).
+dated(repair(N)) :- node(N).
+dated(aborted(V)) :- other(V).
+dated(unpredictable(V)) :- other(V).
+#external pinned(E) : dated(E).
+:- dating, o(break(N),-1), explaining(-1), not pinned(break(N)).
 
 % What the Python side reads back: occurrences, and the fluents an agent
 % observes (to say which observations were unexpected).
@@ -67,6 +81,8 @@ h(down(N),0) :- o(break(N),-1).
 #external accepted(aborted(V),t-1) : other(V).
 #external accepted(unpredictable(V),t-1) : other(V).
 o(E,t-1) :- accepted(E,t-1).
+
+:- dating, o(E,t-1), explaining(t-1), dated(E), not pinned(E).
 
 % (The effect of a repair, -h(down(N),S+1), is network.lp's.)
 % A node that is up cannot break, a node that is down cannot be repaired.
@@ -158,18 +174,22 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 #minimize{ 1@9,aborted(V),t : o(aborted(V),t-1), explaining(t-1) }.
 #minimize{ 2@9,unpredictable(V),t : o(unpredictable(V),t-1), explaining(t-1) }.
 
-% Among equally simple explanations (and, on the unreliable network, equally
-% few lost transfers: transfer.lp's level 8), the one in which the world goes
-% as planned for as long as the observations allow. Every step up to now at
-% which a node is down (h(down(N),S)), or another UAV has aborted or moves
+% The dates (explain's second call, with dating on): among the explanations
+% with the events the first call found, the one in which the world goes as
+% planned for as long as the observations allow. Every step up to now at which
+% a node is down (h(down(N),S)), or another UAV has aborted or moves
 % unpredictably, costs 1. So o(break(N),S), o(aborted(V),S) and
 % o(unpredictable(V),S) get the latest S the observations allow, and
 % o(repair(N),S) the earliest. The agent assumes that the world went as
 % planned until it saw otherwise (as for the others' moves), and the dates no
 % longer depend on which of the equally cheap models the solver meets first.
-#minimize{ 1@7,down(N),t : h(down(N),t), explaining(t-1) }.
-#minimize{ 1@7,halted(V),t : halted(V,t-1), explaining(t-1) }.
-#minimize{ 1@7,wild(V),t : wild(V,t-1), explaining(t-1) }.
+% Why two calls: as one more level below the others, in one call, the dates
+% made the diagnoses 1.5x dearer at 100 locations and several of them went
+% past 30 s at 144 (docs/performance.md); with the events fixed, only the
+% dates are searched.
+#minimize{ 1@7,down(N),t : h(down(N),t), explaining(t-1), dating }.
+#minimize{ 1@7,halted(V),t : halted(V,t-1), explaining(t-1), dating }.
+#minimize{ 1@7,wild(V),t : wild(V,t-1), explaining(t-1), dating }.
 
 % ---------------------------------------------------------------------------
 #program observed(s).
