@@ -15,7 +15,7 @@ Each call only switches externals (``explaining/1``, ``accepted/2``,
   (the observations of that step set aside), to name the unexpected ones; the
   last model found answers it when it is still one of that history;
 - :meth:`Reasoner.explain` -- the minimal set of exogenous actions that makes
-  the history consistent again;
+  the history consistent again, then (a second call) their dates;
 - :meth:`Reasoner.goal_achieved` -- does the base have every picture in every
   model of the history?
 - :meth:`Reasoner.compute_plan` -- the agent's own moves from now on: the state

@@ -82,6 +82,7 @@ dated(unpredictable(V)) :- other(V).
 #external accepted(unpredictable(V),t-1) : other(V).
 o(E,t-1) :- accepted(E,t-1).
 
+% While dating (explain's second call), no event the first call did not find.
 :- dating, o(E,t-1), explaining(t-1), dated(E), not pinned(E).
 
 % (The effect of a repair, -h(down(N),S+1), is network.lp's.)
