@@ -262,6 +262,34 @@ def test_the_history_is_ground_only_as_far_as_its_checks_need_and_a_plan_looks_f
     assert r.bound == 7
 
 
+def test_a_first_plan_program_too_short_for_the_goal_stops_at_its_first_model():
+    m = tiny_mission(
+        targets={"t1": (9, 0)},
+        relays={"r1": (3, 0)},
+        uavs={"u1": "hb"},
+        locations=[(x, 0) for x in range(10)],
+        radio_range=3,
+        move_range=1,
+        horizon=20,
+    )
+    path = tuple((x, 0) for x in range(10))
+    r = Reasoner(brief(m, _plan(m, {"u1": path}, 9), "u1").mission, "u1", {"u1": path}, bound=0)
+    r.observe(GroundTruth(m).observe("u1"))
+    outcome = r.compute_plan(0)
+    # The first program holds 6 steps and t1's picture needs 12 (9 out, 3 back into
+    # r1's range): its first model leaves t1 undelivered, which settles that no plan
+    # of 6 steps delivers it, so the call ends there (too-short, no optimum proven)
+    # and the program ground further finds the plan, proven optimal.
+    assert [(c.function, c.status) for c in r.calls] == [
+        ("locate", "sat"),
+        ("compute_plan", "too-short"),
+        ("compute_plan", "optimum"),
+    ]
+    assert all(c.stopped_by is None for c in r.calls)
+    assert outcome is not None and outcome.optimal and outcome.received == {"t1": 12}
+    assert outcome.path == (*path, (8, 0), (7, 0), (6, 0))
+
+
 def test_a_new_plan_starts_from_the_state_now_and_reports_steps_of_the_mission():
     m = _line_mission()
     path = tuple((x, 0) for x in range(7))

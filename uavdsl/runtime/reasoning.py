@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import functools
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -100,7 +100,12 @@ _OPT_STRATEGY = "usc,k"
 """Core-guided optimization: bounds of lexicographic objectives are proved from unsat cores,
 which measured several times faster than branch-and-bound on the paper mission."""
 
-Status = Literal["sat", "unsat", "optimum", "budget", "budget-model", "timeout", "timeout-model"]
+Status = Literal[
+    "sat", "unsat", "optimum", "too-short", "budget", "budget-model", "timeout", "timeout-model"
+]
+"""How a call ended. ``too-short``: compute_plan's first program stopped at its first
+model, which leaves a picture undelivered within the steps ground (the plan is then
+looked for further ahead)."""
 
 
 @dataclass(frozen=True)
@@ -255,7 +260,7 @@ class _Result:
 
     @property
     def has_model(self) -> bool:
-        return self.status in ("sat", "optimum", "budget-model", "timeout-model")
+        return self.status in ("sat", "optimum", "too-short", "budget-model", "timeout-model")
 
     @property
     def stopped(self) -> bool:
@@ -290,8 +295,9 @@ def _occurred(symbols: Sequence[clingo.Symbol]) -> list[tuple[clingo.Symbol, int
     return sorted(found, key=lambda o: (o[1], term_text(o[0])))
 
 
-def _delivers_all(result: _Result, mission: Mission) -> bool:
-    return sum(1 for s in result.symbols if s.match("received", 2)) == len(mission.targets)
+def _delivers_all(symbols: Sequence[clingo.Symbol], mission: Mission) -> bool:
+    """Whether a model of replan.lp has every picture at the base by its last step."""
+    return sum(1 for s in symbols if s.match("received", 2)) == len(mission.targets)
 
 
 class Reasoner:
@@ -599,8 +605,13 @@ class Reasoner:
         ground: float,
         assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
         record: bool = True,
+        stop_at: Callable[[Sequence[clingo.Symbol]], bool] | None = None,
     ) -> _Result:
-        """Solve ``ctl`` as it is, within the conflict budget and the safety net; record it."""
+        """Solve ``ctl`` as it is, within the conflict budget and the safety net; record it.
+
+        ``stop_at``: the search ends at the first model (its shown atoms) that it
+        accepts, with status ``too-short``: that model is not proven optimal.
+        """
         config = ctl.configuration
         config.solve.opt_mode = "opt" if optimize else "ignore"  # type: ignore[union-attr]
         config.solver.opt_strategy = _OPT_STRATEGY  # type: ignore[union-attr]
@@ -608,9 +619,14 @@ class Reasoner:
         budget = self.budget(function)
         config.solve.solve_limit = f"{budget},umax"  # type: ignore[union-attr]
         found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
+        stopped_early = False
 
-        def on_model(model: clingo.Model) -> None:
-            found.append((tuple(model.symbols(shown=True)), tuple(model.cost)))
+        def on_model(model: clingo.Model) -> bool:
+            nonlocal stopped_early
+            symbols = tuple(model.symbols(shown=True))
+            found.append((symbols, tuple(model.cost)))
+            stopped_early = stop_at is not None and stop_at(symbols)
+            return not stopped_early
 
         limit = self.time_limit
         with ctl.solve(  # type: ignore[call-overload]
@@ -628,6 +644,8 @@ class Reasoner:
         conflicts = int(ctl.statistics["solving"]["solvers"]["conflicts"])
         if not finished:
             status: Status = "timeout-model" if found else "timeout"
+        elif stopped_early:
+            status = "too-short"
         elif result.unknown:
             status = "budget-model" if found else "budget"
         elif result.unsatisfiable:
@@ -883,10 +901,25 @@ class Reasoner:
         last = clingo.Function("last", [_num(first)])
         ctl.assign_external(last, True)
         self.work += (first + 1) * self._cell
-        r = self._run(ctl, "compute_plan", now, True, t0, time.perf_counter() - t0)
-        steps = first
         reach = min(self.horizon, now + self.lookahead)
-        if now + first < reach and not (r.has_model and _delivers_all(r, self.mission)):
+        # When the program can still be ground further, a first model that leaves a
+        # picture undelivered ends this call: core-guided optimization settles the
+        # highest priority (pictures at the base by the last step) before it reports
+        # a model, so no plan within these steps delivers them all, and proving the
+        # rest of that model's objectives would be wasted. (Were a plan within them
+        # to deliver all, the program ground further would still hold it and prefer
+        # it: the plan is the same optimum either way.)
+        r = self._run(
+            ctl,
+            "compute_plan",
+            now,
+            True,
+            t0,
+            time.perf_counter() - t0,
+            stop_at=None if now + first >= reach else self._short_of_goal,
+        )
+        steps = first
+        if now + first < reach and not (r.has_model and _delivers_all(r.symbols, self.mission)):
             # No plan reaches the goal within the steps ground so far: ground this
             # program up to the lookahead and plan again. The history program is not
             # extended with it: plan_holds grounds it as far as the plan adopted needs.
@@ -926,6 +959,9 @@ class Reasoner:
             reaches_goal=len(received) == len(self.mission.targets),
             optimal=r.status == "optimum",
         )
+
+    def _short_of_goal(self, symbols: Sequence[clingo.Symbol]) -> bool:
+        return not _delivers_all(symbols, self.mission)
 
     def _replan_instance(self, now: int, model: Sequence[clingo.Symbol]) -> str:
         """The facts of ``replan.lp``: the static mission and the state at ``now`` in ``model``.
