@@ -906,9 +906,12 @@ class Reasoner:
         # picture undelivered ends this call: core-guided optimization settles the
         # highest priority (pictures at the base by the last step) before it reports
         # a model, so no plan within these steps delivers them all, and proving the
-        # rest of that model's objectives would be wasted. (Were a plan within them
-        # to deliver all, the program ground further would still hold it and prefer
-        # it: the plan is the same optimum either way.)
+        # rest of that model's objectives would be mostly wasted (on 100 locations
+        # 2.8x fewer conflicts for the plans that look further; on 144, 13% more,
+        # where the cheap proof left lemmas the program ground further reused:
+        # docs/performance.md). Were a plan within these steps to deliver all, the
+        # program ground further would still hold it and prefer it: the plan is
+        # the same optimum either way.
         r = self._run(
             ctl,
             "compute_plan",

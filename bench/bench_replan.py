@@ -1,0 +1,206 @@
+"""Benchmark of compute_plan's programs at scale: does the first program stop early enough?
+
+Simulates one scale instance (``bench_agents.BY_LOCATIONS``), keeps every program
+``compute_plan`` built (the believed state, the steps ground first, the lookahead),
+and solves each again in two ways, as ``Reasoner.compute_plan`` does (the first
+program; the program ground to the lookahead when no plan within the first
+delivers every picture):
+
+- ``stop``: the first program ends at its first model when that model leaves a
+  picture undelivered (today's ``compute_plan``, status ``too-short``);
+- ``prove``: the first program is optimized to the end before looking further
+  (the previous behaviour).
+
+Both must reach the same optimum (the last cost vector); the table gives their
+conflicts (deterministic) and CPU seconds, for all programs and for those that
+needed the lookahead.
+
+    python bench/bench_replan.py [--locations N] [--strategy S] [--clingo OPTION ...]
+
+``--strategy`` replays with another optimization strategy than the agents'
+(``usc,k``), ``--clingo`` adds solver options (``--clingo=--opt-usc-shrink=rgs``):
+to compare them on the programs the agents really build. Writes
+bench/results/replan-N.json (only for the agents' own strategy and options).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+
+import clingo
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "bench"))
+
+from bench_agents import BY_LOCATIONS, scale_mission  # noqa: E402
+
+from uavdsl.runtime import reasoning  # noqa: E402
+from uavdsl.runtime.reasoning import Reasoner  # noqa: E402
+from uavdsl.runtime.simulation import simulate  # noqa: E402
+
+
+@dataclass(frozen=True)
+class Program:
+    """One program compute_plan built: its facts, modules, and how far it may look."""
+
+    uav: str
+    now: int
+    facts: str
+    modules: tuple[str, ...]
+    first: int
+    reach: int
+    seed: int
+
+
+@contextmanager
+def _captured(into: list[Program]) -> Iterator[None]:
+    """Record every replan instance the agents write while the block runs."""
+    original = Reasoner._replan_instance
+
+    def capture(self: Reasoner, now: int, model: list[clingo.Symbol]) -> str:
+        facts = original(self, now, model)
+        into.append(
+            Program(
+                self.uav,
+                now,
+                facts,
+                tuple(str(m) for m in self._replan_modules),
+                self.plan_bound - now,
+                min(self.horizon, now + self.lookahead) - now,
+                self.seed,
+            )
+        )
+        return facts
+
+    Reasoner._replan_instance = capture  # type: ignore[method-assign]
+    try:
+        yield
+    finally:
+        Reasoner._replan_instance = original  # type: ignore[method-assign]
+
+
+def _solve(
+    ctl: clingo.Control, targets: int, stop_short: bool, strategy: str
+) -> tuple[tuple[int, ...], bool, int]:
+    """Optimize ``ctl``: the last cost, whether that model delivers every picture, conflicts."""
+    config = ctl.configuration
+    config.solve.opt_mode = "opt"  # type: ignore[union-attr]
+    config.solver.opt_strategy = strategy  # type: ignore[union-attr]
+    config.solve.models = 0  # type: ignore[union-attr]
+    config.solve.solve_limit = f"{reasoning.CONFLICT_BUDGET},umax"  # type: ignore[union-attr]
+    last: list[tuple[tuple[int, ...], bool]] = []
+
+    def on_model(model: clingo.Model) -> bool:
+        received = sum(1 for s in model.symbols(shown=True) if s.match("received", 2))
+        last.append((tuple(model.cost), received == targets))
+        return not (stop_short and received < targets)
+
+    ctl.solve(on_model=on_model)
+    cost, delivers = last[-1] if last else ((), False)
+    return cost, delivers, int(ctl.statistics["solving"]["solvers"]["conflicts"])
+
+
+def replay(
+    program: Program,
+    targets: int,
+    stop_short: bool,
+    strategy: str = reasoning._OPT_STRATEGY,
+    options: tuple[str, ...] = (),
+) -> dict[str, object]:
+    """Solve ``program`` as compute_plan does, stopping the first program early or not."""
+    c0 = time.process_time()
+    ctl = clingo.Control([*reasoning._OPTIONS, f"--seed={program.seed}", *options])
+    ctl.add("base", [], program.facts)
+    for module in program.modules:
+        ctl.load(module)
+    n = clingo.Number
+    ctl.ground([("base", []), ("check", [n(0)]), *reasoning._steps(1, program.first)])
+    ctl.assign_external(clingo.Function("last", [n(program.first)]), True)
+    further = program.first < program.reach
+    cost, delivers, conflicts = _solve(ctl, targets, stop_short and further, strategy)
+    looked_further = further and not delivers
+    if looked_further:
+        ctl.ground(reasoning._steps(program.first + 1, program.reach))
+        ctl.assign_external(clingo.Function("last", [n(program.first)]), False)
+        ctl.assign_external(clingo.Function("last", [n(program.reach)]), True)
+        cost, _, more = _solve(ctl, targets, False, strategy)
+        conflicts += more
+    return {
+        "cost": list(cost),
+        "conflicts": conflicts,
+        "seconds": time.process_time() - c0,
+        "looked_further": looked_further,
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--locations", type=int, default=100, choices=sorted(BY_LOCATIONS))
+    parser.add_argument("--strategy", default=reasoning._OPT_STRATEGY)
+    parser.add_argument("--clingo", action="append", default=[], metavar="OPTION")
+    args = parser.parse_args()
+    options = tuple(args.clingo)
+    spec = BY_LOCATIONS[args.locations]
+    mission, plan = scale_mission(spec)
+    programs: list[Program] = []
+    with _captured(programs):
+        simulate(mission, plan, jobs=1)
+    targets = len(mission.targets)
+    variant = args.strategy != reasoning._OPT_STRATEGY or bool(options)
+    other = "variant" if variant else "prove"
+    rows = [
+        (
+            p,
+            replay(p, targets, True),
+            replay(p, targets, True, args.strategy, options)
+            if variant
+            else replay(p, targets, False),
+        )
+        for p in programs
+    ]
+    same = all(a["cost"] == b["cost"] for _, a, b in rows)
+    # The programs that needed the lookahead (the same either way: the first
+    # program's pictures delivered are proven before any model).
+    further = [r for r in rows if r[1]["looked_further"]]
+    print(f"{spec.label}: {len(rows)} programs, {len(further)} looked further")
+    print(f"the same optimum both ways: {same}")
+    print("programs | mode | conflicts | CPU seconds")
+    summary = {}
+    for label, selection in (("all", rows), ("looked further", further)):
+        for mode, name in ((1, "stop"), (2, other)):
+            conflicts = sum(r[mode]["conflicts"] for r in selection)
+            seconds = sum(r[mode]["seconds"] for r in selection)
+            summary[f"{label}/{name}"] = {"conflicts": conflicts, "seconds": round(seconds, 3)}
+            print(f"{label} | {name} | {conflicts} | {seconds:.2f}")
+    if variant:
+        return  # the results file holds the agents' own settings only
+    per_program = [
+        {"uav": p.uav, "now": p.now, "first": p.first, "reach": p.reach, "stop": a, "prove": b}
+        for p, a, b in rows
+    ]
+    for entry in per_program:
+        for mode in ("stop", "prove"):
+            entry[mode]["seconds"] = round(entry[mode]["seconds"], 3)
+    doc = {
+        "mission": spec.label,
+        "programs": len(rows),
+        "looked_further": len(further),
+        "same_optimum": same,
+        "summary": summary,
+        "per_program": per_program,
+    }
+    out = ROOT / "bench" / "results" / f"replan-{args.locations}.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(doc, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()
