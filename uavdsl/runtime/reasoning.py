@@ -964,6 +964,7 @@ class Reasoner:
         )
 
     def _short_of_goal(self, symbols: Sequence[clingo.Symbol]) -> bool:
+        """compute_plan's ``stop_at``: a model of replan.lp that leaves a picture out."""
         return not _delivers_all(symbols, self.mission)
 
     def _replan_instance(self, now: int, model: Sequence[clingo.Symbol]) -> str:
