@@ -42,6 +42,7 @@ sys.path.insert(0, str(ROOT / "bench"))
 
 from bench_agents import BY_LOCATIONS, scale_mission  # noqa: E402
 
+from uavdsl.model import Mission  # noqa: E402
 from uavdsl.runtime import reasoning  # noqa: E402
 from uavdsl.runtime.reasoning import Reasoner  # noqa: E402
 from uavdsl.runtime.simulation import simulate  # noqa: E402
@@ -88,7 +89,7 @@ def _captured(into: list[Program]) -> Iterator[None]:
 
 
 def _solve(
-    ctl: clingo.Control, targets: int, stop_short: bool, strategy: str
+    ctl: clingo.Control, mission: Mission, stop_short: bool, strategy: str
 ) -> tuple[tuple[int, ...], bool, int]:
     """Optimize ``ctl``: the last cost, whether that model delivers every picture, conflicts."""
     config = ctl.configuration
@@ -99,9 +100,9 @@ def _solve(
     last: list[tuple[tuple[int, ...], bool]] = []
 
     def on_model(model: clingo.Model) -> bool:
-        received = sum(1 for s in model.symbols(shown=True) if s.match("received", 2))
-        last.append((tuple(model.cost), received == targets))
-        return not (stop_short and received < targets)
+        delivers = reasoning._delivers_all(model.symbols(shown=True), mission)
+        last.append((tuple(model.cost), delivers))
+        return not (stop_short and not delivers)
 
     ctl.solve(on_model=on_model)
     cost, delivers = last[-1] if last else ((), False)
@@ -110,7 +111,7 @@ def _solve(
 
 def replay(
     program: Program,
-    targets: int,
+    mission: Mission,
     stop_short: bool,
     strategy: str = reasoning._OPT_STRATEGY,
     options: tuple[str, ...] = (),
@@ -125,13 +126,13 @@ def replay(
     ctl.ground([("base", []), ("check", [n(0)]), *reasoning._steps(1, program.first)])
     ctl.assign_external(clingo.Function("last", [n(program.first)]), True)
     further = program.first < program.reach
-    cost, delivers, conflicts = _solve(ctl, targets, stop_short and further, strategy)
+    cost, delivers, conflicts = _solve(ctl, mission, stop_short and further, strategy)
     looked_further = further and not delivers
     if looked_further:
         ctl.ground(reasoning._steps(program.first + 1, program.reach))
         ctl.assign_external(clingo.Function("last", [n(program.first)]), False)
         ctl.assign_external(clingo.Function("last", [n(program.reach)]), True)
-        cost, _, more = _solve(ctl, targets, False, strategy)
+        cost, _, more = _solve(ctl, mission, False, strategy)
         conflicts += more
     return {
         "cost": list(cost),
@@ -153,16 +154,15 @@ def main() -> None:
     programs: list[Program] = []
     with _captured(programs):
         simulate(mission, plan, jobs=1)
-    targets = len(mission.targets)
     variant = args.strategy != reasoning._OPT_STRATEGY or bool(options)
     other = "variant" if variant else "prove"
     rows = [
         (
             p,
-            replay(p, targets, True),
-            replay(p, targets, True, args.strategy, options)
+            replay(p, mission, True),
+            replay(p, mission, True, args.strategy, options)
             if variant
-            else replay(p, targets, False),
+            else replay(p, mission, False),
         )
         for p in programs
     ]
