@@ -35,15 +35,16 @@ def test_the_agent_modules_never_import_the_world():
         assert "uavdsl.runtime.simulation" not in _imports(module)
 
 
-def _line_mission(events=()):
+def _line_mission(events=(), length=7, horizon=12):
+    """A line of ``length`` locations: hb and u1 at (0, 0), r1 at (3, 0), t1 at the far end."""
     return tiny_mission(
-        targets={"t1": (6, 0)},
+        targets={"t1": (length - 1, 0)},
         relays={"r1": (3, 0)},
         uavs={"u1": "hb"},
-        locations=[(x, 0) for x in range(7)],
+        locations=[(x, 0) for x in range(length)],
         radio_range=3,
         move_range=1,
-        horizon=12,
+        horizon=horizon,
         events=events,
     )
 
@@ -263,15 +264,7 @@ def test_the_history_is_ground_only_as_far_as_its_checks_need_and_a_plan_looks_f
 
 
 def test_a_first_plan_program_too_short_for_the_goal_stops_at_its_first_model():
-    m = tiny_mission(
-        targets={"t1": (9, 0)},
-        relays={"r1": (3, 0)},
-        uavs={"u1": "hb"},
-        locations=[(x, 0) for x in range(10)],
-        radio_range=3,
-        move_range=1,
-        horizon=20,
-    )
+    m = _line_mission(length=10, horizon=20)
     path = tuple((x, 0) for x in range(10))
     r = Reasoner(brief(m, _plan(m, {"u1": path}, 9), "u1").mission, "u1", {"u1": path}, bound=0)
     r.observe(GroundTruth(m).observe("u1"))
