@@ -122,6 +122,13 @@ def test_a_call_stopped_by_its_budget_or_the_wall_clock_is_told_at_its_step():
     ) in told
 
 
+def test_a_plan_program_that_looked_further_is_not_told_as_stopped():
+    # A too-short first program ends at its first model by design (the plan is then
+    # looked for further ahead): no limit stopped it, so the story says nothing.
+    calls = {"u1": [_Call("compute_plan", 1, "too-short"), _Call("compute_plan", 1, "optimum")]}
+    assert not [t for k, t in _story_with(calls=calls) if k == "stopped"]
+
+
 def test_a_uav_s_radio_coming_back_is_one_line():
     told = _story_with("its radio works again; replanning")
     assert ("note", "u1's radio works again: it replans") in told
