@@ -902,6 +902,7 @@ class Reasoner:
         ctl.assign_external(last, True)
         self.work += (first + 1) * self._cell
         reach = min(self.horizon, now + self.lookahead)
+        further = now + first < reach
         # When the program can still be ground further, a first model that leaves a
         # picture undelivered ends this call: core-guided optimization settles the
         # highest priority (pictures at the base by the last step) before it reports
@@ -919,10 +920,10 @@ class Reasoner:
             True,
             t0,
             time.perf_counter() - t0,
-            stop_at=None if now + first >= reach else self._short_of_goal,
+            stop_at=self._short_of_goal if further else None,
         )
         steps = first
-        if now + first < reach and not (r.has_model and _delivers_all(r.symbols, self.mission)):
+        if further and not (r.has_model and _delivers_all(r.symbols, self.mission)):
             # No plan reaches the goal within the steps ground so far: ground this
             # program up to the lookahead and plan again. The history program is not
             # extended with it: plan_holds grounds it as far as the plan adopted needs.
