@@ -25,13 +25,17 @@ function, the largest number of conflicts a call needed: the measurement behind
 100, 144) with one thread and prints, per reasoning function, its calls,
 seconds, conflicts and budget hits: where the time goes.
 
-    python bench/bench_agents.py [--quick] [--budgets] [--functions N] [--jobs N]
+``--uavs`` instead simulates the family's shape at 49 to 144 locations with 3
+and with 4 UAVs (``GRID``): which sizes simulate in under 10 s, and how much of
+the cost comes with the fourth UAV rather than with the map.
+
+    python bench/bench_agents.py [--quick] [--budgets] [--functions N] [--uavs] [--jobs N]
 
 ``--quick`` runs only the first scale instance. ``--jobs`` is how many agents
 reason at the same time (default: one per core); the first scale instance also
 runs with one, and the ratio of the two wall times is printed. Writes
 bench/results/agents.json (or bench/results/agent-budgets.json,
-bench/results/agent-functions-N.json).
+bench/results/agent-functions-N.json, bench/results/agent-uavs.json).
 """
 
 from __future__ import annotations
@@ -74,6 +78,14 @@ BY_LOCATIONS = {
     144: SCALE[2],
 }
 """``--functions``'s instances, by their number of locations (81: between the family's)."""
+
+GRID = [
+    Instance(uavs, targets, side, horizon=horizon)
+    for uavs, targets in ((3, 7), (4, 8))
+    for side, horizon in ((7, 30), (8, 30), (9, 36), (10, 40), (12, 44))
+]
+"""``--uavs``: 49, 64, 81, 100 and 144 locations, with 3 UAVs and 7 targets, then 4 UAVs
+and 8 targets: the family's instances (``SCALE``, ``BY_LOCATIONS``) and their neighbours."""
 
 FAIL_AT = 6
 
@@ -225,6 +237,39 @@ def functions(locations: int) -> None:
     out.write_text(json.dumps(doc, indent=2) + "\n")
 
 
+def uav_grid(jobs: int | None) -> None:
+    """The goal's map: every size of ``GRID``, with the default threads, one row each."""
+    rows = []
+    print("mission | wall s | CPU s | calls | explanations | new plans | length | under 10 s")
+    for spec in GRID:
+        mission, plan = scale_mission(spec)
+        t0, c0 = time.perf_counter(), time.process_time()
+        report = simulate(mission, plan, jobs=jobs)
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        row = {
+            "mission": spec.label,
+            "locations": len(mission.locations),
+            "uavs": len(mission.uavs),
+            "wall_s": round(wall, 3),
+            "cpu_s": round(cpu, 3),
+            "calls": sum(len(a.calls) for a in report.agents.values()),
+            "explanations": sum(len(a.explanations) for a in report.agents.values()),
+            "replans": sum(a.replans for a in report.agents.values()),
+            "length": report.metrics.length,
+            "success": report.success,
+            "reproducible": report.reproducible,
+        }
+        rows.append(row)
+        print(
+            f"{row['mission']} | {wall:.1f} | {cpu:.1f} | {row['calls']} | "
+            f"{row['explanations']} | {row['replans']} | {row['length']} | {wall < 10}",
+            flush=True,
+        )
+    out = ROOT / "bench" / "results" / "agent-uavs.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({"jobs": jobs, "runs": rows}, indent=2) + "\n")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="only the first scale instance")
@@ -238,7 +283,13 @@ def main() -> None:
         choices=sorted(BY_LOCATIONS),
         help="one scale instance (by locations), one thread: calls per reasoning function",
     )
+    parser.add_argument(
+        "--uavs", action="store_true", help="49-144 locations with 3 and 4 UAVs: the goal's map"
+    )
     args = parser.parse_args()
+    if args.uavs:
+        uav_grid(args.jobs)
+        return
     if args.budgets:
         budgets()
         return
