@@ -7,9 +7,13 @@ import json
 import subprocess
 import sys
 import threading
+import time
+
+import clingo
+import pytest
 
 from tests.runtime.conftest import bundled
-from uavdsl.runtime.agent import Agent, Decision
+from uavdsl.runtime.agent import Agent, Decision, brief
 from uavdsl.runtime.observation import Observation
 from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET
 from uavdsl.runtime.report import trace_lines
@@ -87,3 +91,37 @@ def test_a_wall_clock_net_that_fires_marks_the_run_as_not_reproducible():
     d = report.to_dict()
     assert d["reproducible"] is False
     assert sum(a["timeouts"] for a in d["agents"].values()) > 0
+
+
+_TWO_LEVELS = """
+pigeon(1..8). hole(1..7).
+{ in(P,H) : hole(H) } 1 :- pigeon(P).
+:- in(P,H), in(Q,H), P < Q.
+placed(P) :- in(P,_).
+{ b }. #minimize{ 1@2 : b }.
+#minimize{ 1@1,P : pigeon(P), not placed(P) }.
+#show b/0.
+"""
+"""An optimization whose higher level is settled at once and whose lower level (eight
+pigeons, seven holes) takes about 3 800 conflicts to prove: core-guided search reports
+a model long before it can prove the best one optimal."""
+
+
+@pytest.mark.parametrize(
+    ("budget", "status", "stopped_by"),
+    [(200, "budget-model", "budget"), (200_000, "optimum", None)],
+)
+def test_an_optimization_is_optimal_only_when_its_search_ran_to_the_end(budget, status, stopped_by):
+    mission, plan = bundled("uav_divert")
+    reasoner = Agent(brief(mission, plan, "u1"), conflicts=budget).reasoner
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], _TWO_LEVELS)
+    ctl.ground([("base", [])])
+    result = reasoner._run(ctl, "compute_plan", 0, True, time.perf_counter(), 0.0)
+    assert result.has_model and result.status == status
+    assert result.cost[0] == 0, "the model found settles the higher level"
+    assert result.cost[1] == (1 if status == "optimum" else 8)
+    call = reasoner.calls[-1]
+    assert call.status == status and call.stopped_by == stopped_by
+    if stopped_by:
+        assert call.conflicts >= budget

@@ -646,7 +646,9 @@ class Reasoner:
             status: Status = "timeout-model" if found else "timeout"
         elif stopped_early:
             status = "too-short"
-        elif result.unknown:
+        elif result.unknown or (optimize and not result.exhausted):
+            # An optimization that the budget stopped after a model is satisfiable,
+            # not unknown: only an exhausted search proves that model optimal.
             status = "budget-model" if found else "budget"
         elif result.unsatisfiable:
             status = "unsat"
