@@ -240,19 +240,24 @@ def functions(locations: int) -> None:
 def uav_grid(jobs: int | None) -> None:
     """The goal's map: every size of ``GRID``, with the default threads, one row each."""
     rows = []
-    print("mission | wall s | CPU s | calls | explanations | new plans | length | under 10 s")
+    print(
+        "mission | wall s | CPU s | calls | budget hits | explanations | new plans | length"
+        " | under 10 s"
+    )
     for spec in GRID:
         mission, plan = scale_mission(spec)
         t0, c0 = time.perf_counter(), time.process_time()
         report = simulate(mission, plan, jobs=jobs)
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        calls = [c for a in report.agents.values() for c in a.calls]
         row = {
             "mission": spec.label,
             "locations": len(mission.locations),
             "uavs": len(mission.uavs),
             "wall_s": round(wall, 3),
             "cpu_s": round(cpu, 3),
-            "calls": sum(len(a.calls) for a in report.agents.values()),
+            "calls": len(calls),
+            "budget_hits": sum(1 for c in calls if c.stopped_by == "budget"),
             "explanations": sum(len(a.explanations) for a in report.agents.values()),
             "replans": sum(a.replans for a in report.agents.values()),
             "length": report.metrics.length,
@@ -261,7 +266,7 @@ def uav_grid(jobs: int | None) -> None:
         }
         rows.append(row)
         print(
-            f"{row['mission']} | {wall:.1f} | {cpu:.1f} | {row['calls']} | "
+            f"{row['mission']} | {wall:.1f} | {cpu:.1f} | {row['calls']} | {row['budget_hits']} | "
             f"{row['explanations']} | {row['replans']} | {row['length']} | {wall < 10}",
             flush=True,
         )
