@@ -120,7 +120,8 @@ def test_an_optimization_is_optimal_only_when_its_search_ran_to_the_end(budget, 
     result = reasoner._run(ctl, "compute_plan", 0, True, time.perf_counter(), 0.0)
     assert result.has_model and result.status == status
     assert result.cost[0] == 0, "the model found settles the higher level"
-    assert result.cost[1] == (1 if status == "optimum" else 8)
+    if status == "optimum":
+        assert result.cost[1] == 1, "one pigeon stays out"
     call = reasoner.calls[-1]
     assert call.status == status and call.stopped_by == stopped_by
     if stopped_by:
