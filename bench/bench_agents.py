@@ -59,6 +59,7 @@ from uavdsl.checks.api import load_checked  # noqa: E402
 from uavdsl.model import Event, Mission  # noqa: E402
 from uavdsl.plan import Plan  # noqa: E402
 from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET  # noqa: E402
+from uavdsl.runtime.report import SimulationReport  # noqa: E402
 from uavdsl.runtime.simulation import available_cores, simulate  # noqa: E402
 from uavdsl.solve.greedy import greedy_plan  # noqa: E402
 from uavdsl.solve.planner import plan_mission  # noqa: E402
@@ -237,12 +238,45 @@ def functions(locations: int) -> None:
     out.write_text(json.dumps(doc, indent=2) + "\n")
 
 
+_PARTNER = ("aborted(", "unpredictable(")
+
+
+def announceable(report: SimulationReport) -> tuple[int, int]:
+    """Diagnoses that name a partner anew (an ``aborted`` or ``unpredictable`` event the
+    agent's previous explanation did not have), and how many of them a plan announcement
+    could have spared: every partner so named had made its last new plan, at or before
+    the diagnosis, at a step at which the diagnosing agent was in contact with it.
+
+    An estimate of what agents telling their new plans to the partners in contact would
+    save (they do not: each assumes the others follow the mission plan until it sees
+    otherwise).
+    """
+    groups = {r.step: [set(g) for g in r.contact] for r in report.steps}
+    plans = {u: [p.step for p in a.plans] for u, a in report.agents.items()}
+    anew = spared = 0
+    for uav, agent in report.agents.items():
+        before: set[str] = set()
+        for e in agent.explanations:
+            named = {h for h in e.hypotheses if h.startswith(_PARTNER)}
+            new, before = named - before, named
+            if not new:
+                continue
+            anew += 1
+            heard = True
+            for partner in {h[h.index("(") + 1 : -1] for h in new}:
+                made = [s for s in plans[partner] if s <= e.step]
+                together = made and any({uav, partner} <= g for g in groups.get(made[-1], []))
+                heard = heard and bool(together)
+            spared += heard
+    return anew, spared
+
+
 def uav_grid(jobs: int | None) -> None:
     """The goal's map: every size of ``GRID``, with the default threads, one row each."""
     rows = []
     print(
-        "mission | wall s | CPU s | calls | budget hits | explanations | new plans | length"
-        " | under 10 s"
+        "mission | wall s | CPU s | calls | budget hits | explanations | naming a partner anew"
+        " | of which announceable | new plans | length | under 10 s"
     )
     for spec in GRID:
         mission, plan = scale_mission(spec)
@@ -250,6 +284,7 @@ def uav_grid(jobs: int | None) -> None:
         report = simulate(mission, plan, jobs=jobs)
         wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         calls = [c for a in report.agents.values() for c in a.calls]
+        anew, spared = announceable(report)
         row = {
             "mission": spec.label,
             "locations": len(mission.locations),
@@ -259,6 +294,8 @@ def uav_grid(jobs: int | None) -> None:
             "calls": len(calls),
             "budget_hits": sum(1 for c in calls if c.stopped_by == "budget"),
             "explanations": sum(len(a.explanations) for a in report.agents.values()),
+            "naming_a_partner_anew": anew,
+            "announceable": spared,
             "replans": sum(a.replans for a in report.agents.values()),
             "length": report.metrics.length,
             "success": report.success,
@@ -267,7 +304,8 @@ def uav_grid(jobs: int | None) -> None:
         rows.append(row)
         print(
             f"{row['mission']} | {wall:.1f} | {cpu:.1f} | {row['calls']} | {row['budget_hits']} | "
-            f"{row['explanations']} | {row['replans']} | {row['length']} | {wall < 10}",
+            f"{row['explanations']} | {anew} | {spared} | {row['replans']} | {row['length']} | "
+            f"{wall < 10}",
             flush=True,
         )
     out = ROOT / "bench" / "results" / "agent-uavs.json"
