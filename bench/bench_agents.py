@@ -244,8 +244,9 @@ _PARTNER = ("aborted(", "unpredictable(")
 def announceable(report: SimulationReport) -> tuple[int, int]:
     """Diagnoses that name a partner anew (an ``aborted`` or ``unpredictable`` event the
     agent's previous explanation did not have), and how many of them a plan announcement
-    could have spared: every partner so named had made its last new plan, at or before
-    the diagnosis, at a step at which the diagnosing agent was in contact with it.
+    could have spared: every partner so named had made its last new plan before the
+    diagnosis (a plan made at the diagnosis' own step has not been flown yet) at a step
+    at which the diagnosing agent was in contact with it.
 
     An estimate of what agents telling their new plans to the partners in contact would
     save (they do not: each assumes the others follow the mission plan until it sees
@@ -264,7 +265,7 @@ def announceable(report: SimulationReport) -> tuple[int, int]:
             anew += 1
             heard = True
             for partner in {h[h.index("(") + 1 : -1] for h in new}:
-                made = [s for s in plans[partner] if s <= e.step]
+                made = [s for s in plans[partner] if s < e.step]
                 together = made and any({uav, partner} <= g for g in groups.get(made[-1], []))
                 heard = heard and bool(together)
             spared += heard
