@@ -263,17 +263,21 @@ def announceable(report: SimulationReport) -> tuple[int, int]:
             if not new:
                 continue
             anew += 1
-            heard = True
-            for partner in {h[h.index("(") + 1 : -1] for h in new}:
-                made = [s for s in plans[partner] if s < e.step]
-                together = made and any({uav, partner} <= g for g in groups.get(made[-1], []))
-                heard = heard and bool(together)
-            spared += heard
+            partners = {h[h.index("(") + 1 : -1] for h in new}
+            spared += all(_heard(uav, p, e.step, plans[p], groups) for p in partners)
     return anew, spared
 
 
+def _heard(
+    uav: str, partner: str, step: int, plans: list[int], groups: dict[int, list[set[str]]]
+) -> bool:
+    """Whether ``partner``'s last new plan before ``step`` was made in contact with ``uav``."""
+    made = [s for s in plans if s < step]
+    return bool(made) and any({uav, partner} <= g for g in groups.get(made[-1], []))
+
+
 def uav_grid(jobs: int | None) -> None:
-    """The goal's map: every size of ``GRID``, with the default threads, one row each."""
+    """The goal's map: every size of ``GRID`` on ``jobs`` threads (None: one per core)."""
     rows = []
     print(
         "mission | wall s | CPU s | calls | budget hits | explanations | naming a partner anew"
