@@ -33,6 +33,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from unittest import mock
 
 import clingo
 
@@ -81,11 +82,8 @@ def _captured(into: list[Program]) -> Iterator[None]:
         )
         return facts
 
-    Reasoner._replan_instance = capture  # type: ignore[method-assign]
-    try:
+    with mock.patch.object(Reasoner, "_replan_instance", capture):
         yield
-    finally:
-        Reasoner._replan_instance = original  # type: ignore[method-assign]
 
 
 def _solve(
@@ -142,11 +140,16 @@ def replay(
     }
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--locations", type=int, default=100, choices=sorted(BY_LOCATIONS))
+def replay_options(parser: argparse.ArgumentParser, locations: int) -> None:
+    """The options of a bench that replays the agents' programs: which run, which settings."""
+    parser.add_argument("--locations", type=int, default=locations, choices=sorted(BY_LOCATIONS))
     parser.add_argument("--strategy", default=reasoning._OPT_STRATEGY)
     parser.add_argument("--clingo", action="append", default=[], metavar="OPTION")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    replay_options(parser, 100)
     args = parser.parse_args()
     options = tuple(args.clingo)
     spec = BY_LOCATIONS[args.locations]
