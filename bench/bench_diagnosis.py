@@ -11,7 +11,8 @@ tells:
   budget it has (``CONFLICT_BUDGET``, ``DATING_BUDGET``), and so which calls a
   larger budget would finish and at what cost;
 - with ``--strategy`` or ``--clingo``, whether another optimization strategy or
-  solver option proves them with fewer conflicts (the same optimum is checked).
+  solver option proves them with fewer conflicts (compare its summary with a
+  run of the agents' own settings, whose costs per call the JSON file holds).
 
 The conflicts in the run (multi-shot, with the solver's learnt state) and in the
 fresh program differ: the fresh figures compare settings, not the run.
