@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import copy
+import dataclasses
 import json
 import sys
 import time
@@ -98,7 +99,18 @@ def _captured(into: list[Call]) -> Iterator[None]:
         yield
 
 
-def replay(call: Call, limit: int, strategy: str, options: tuple[str, ...]) -> dict[str, object]:
+@dataclass(frozen=True)
+class Replayed:
+    """A call solved again in a fresh program."""
+
+    conflicts: int
+    proved: bool
+    """The search was exhausted: ``cost`` is the optimum."""
+    cost: list[int] | None
+    seconds: float
+
+
+def replay(call: Call, limit: int, strategy: str, options: tuple[str, ...]) -> Replayed:
     """Solve ``call`` again in a fresh program, optimizing up to ``limit`` conflicts."""
     c0 = time.process_time()
     agents_options = reasoning._OPTIONS
@@ -116,12 +128,12 @@ def replay(call: Call, limit: int, strategy: str, options: tuple[str, ...]) -> d
     config.solve.solve_limit = f"{limit},umax"  # type: ignore[union-attr]
     costs: list[tuple[int, ...]] = []
     result = ctl.solve(on_model=lambda model: costs.append(tuple(model.cost)))
-    return {
-        "conflicts": int(ctl.statistics["solving"]["solvers"]["conflicts"]),
-        "proved": bool(result.exhausted),
-        "cost": list(costs[-1]) if costs else None,
-        "seconds": time.process_time() - c0,
-    }
+    return Replayed(
+        conflicts=int(ctl.statistics["solving"]["solvers"]["conflicts"]),
+        proved=bool(result.exhausted),
+        cost=list(costs[-1]) if costs else None,
+        seconds=time.process_time() - c0,
+    )
 
 
 def main() -> None:
@@ -148,21 +160,21 @@ def main() -> None:
             "calls": len(chosen),
             "run_conflicts": sum(c.conflicts for c, _ in chosen),
             "run_budget_hits": sum(1 for c, _ in chosen if c.status.startswith("budget")),
-            "fresh_conflicts": sum(int(r["conflicts"]) for _, r in chosen),  # type: ignore[call-overload]
-            "fresh_over_budget": sum(1 for c, r in chosen if int(r["conflicts"]) > c.budget),  # type: ignore[call-overload]
-            "fresh_not_proved": sum(1 for _, r in chosen if not r["proved"]),
-            "fresh_seconds": round(sum(float(r["seconds"]) for _, r in chosen), 2),  # type: ignore[arg-type]
+            "fresh_conflicts": sum(r.conflicts for _, r in chosen),
+            "fresh_over_budget": sum(1 for c, r in chosen if r.conflicts > c.budget),
+            "fresh_not_proved": sum(1 for _, r in chosen if not r.proved),
+            "fresh_seconds": round(sum(r.seconds for _, r in chosen), 2),
         }
         summary[function] = entry
         print(" | ".join([function, *(str(v) for v in entry.values())]))
-    hard = [(c, r) for c, r in rows if int(r["conflicts"]) > c.budget]  # type: ignore[call-overload]
+    hard = [(c, r) for c, r in rows if r.conflicts > c.budget]
     if hard:
         print("\ncalls over their budget (fresh): uav | function | step | budget | run | fresh")
         for c, r in hard:
-            proved = "" if r["proved"] else " (not proved)"
+            proved = "" if r.proved else " (not proved)"
             print(
                 f"{c.uav} | {c.function} | {c.now} | {c.budget} | {c.conflicts} {c.status}"
-                f" | {r['conflicts']}{proved}"
+                f" | {r.conflicts}{proved}"
             )
     if args.strategy != reasoning._OPT_STRATEGY or options:
         return  # the results file holds the agents' own settings only
@@ -177,7 +189,7 @@ def main() -> None:
                 "step": c.now,
                 "budget": c.budget,
                 "run": {"conflicts": c.conflicts, "status": c.status},
-                "fresh": {**r, "seconds": round(float(r["seconds"]), 3)},  # type: ignore[arg-type]
+                "fresh": {**dataclasses.asdict(r), "seconds": round(r.seconds, 3)},
             }
             for c, r in rows
         ],
