@@ -217,6 +217,9 @@ class Mission:
     lost_link: str = "return"
     """``return`` (to the base, the default) or ``hold``: what a UAV does when its radio
     is down or it finds no plan (``lost link hold|return``, docs/agents.md)."""
+    share_plans: bool = False
+    """``share plans``: in simulation each agent tells its partners in contact the plans it
+    adopts, and they expect those instead of the mission plan; the planner ignores it."""
     files: tuple[str, ...] = field(default=(), compare=False)
     """Every file the mission was read from (the root, then its includes), as named in
     spans; commands refuse to write their outputs over any of them."""

@@ -69,6 +69,12 @@ def test_the_spec_example_becomes_a_mission_with_its_defaults() -> None:
     assert m.position["w1"] == (9, 9)
 
 
+def test_plans_are_shared_only_with_a_share_plans_statement() -> None:
+    without, shared = run(BASIC).mission, run(BASIC + "share plans\n").mission
+    assert without is not None and shared is not None
+    assert (without.share_plans, shared.share_plans) == (False, True)
+
+
 def test_named_waypoints_and_lattice_points_merge_by_coordinates() -> None:
     m = run(SPEC_EXAMPLE).mission
     assert m is not None

@@ -116,6 +116,8 @@ def written_missions(draw: st.DrawFn) -> str:
     objectives = draw(st.permutations(["length", "staleness"]))
     between = draw(st.sampled_from([" ", "\n  "]))
     lines.append(f"optimize {objectives[0]}{sp()},{between}{objectives[1]}")
+    if draw(st.booleans()):
+        lines.append(f"{sp()}share{sp()} plans{sp()}")
     if relays:
         lines.append(f"at step {draw(st.integers(1, 9))}{sp()}:{sp()}fail {relays[0]}")
     lines.append(f"at step 4:divert u1 to{sp()}{coord(6, 6)}")

@@ -52,6 +52,7 @@ NEW_STATEMENTS = [
     ("altitude   60 m", "altitude 60 m"),
     ("step duration 10  s", "step duration 10 s"),
     ("lost  link   hold", "lost link hold"),
+    ("share \t plans  ", "share plans"),
     # The grammar's decimal is an INT and a FRACTION token: written as one number.
     ("origin 47.397742 ,  8.545594", "origin 47.397742, 8.545594"),
     ("altitude 60.5 m", "altitude 60.5 m"),

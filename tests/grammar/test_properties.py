@@ -168,6 +168,7 @@ STATEMENTS = st.one_of(
         PLACES,
         PLACES,
     ),
+    st.just("share plans"),
 )
 COMMENTS = st.sampled_from(["", "  # note", "\t", "   "])
 

@@ -102,9 +102,9 @@ RULES: tuple[Rule, ...] = (
         _m(*_BASIC, "horizon 20", "horizon 30"),
         _m(*_BASIC, "horizon 30"),
         "`mission`, each `... range`, `horizon` and `optimize` may appear at most once in "
-        "a mission, included files counted (and so may `origin`, `cell`, `altitude` and "
-        "`step duration`). The diagnostic points at the repetition and "
-        "carries a note at the first occurrence.",
+        "a mission, included files counted (and so may `origin`, `cell`, `altitude`, "
+        "`step duration`, `lost link` and `share plans`). The diagnostic points at the "
+        "repetition and carries a note at the first occurrence.",
     ),
     Rule(
         "E301",

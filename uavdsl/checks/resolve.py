@@ -43,6 +43,7 @@ from uavdsl.grammar.ast import (
     OptimizeDecl,
     Place,
     RangeDecl,
+    SharePlansDecl,
     Statement,
     UavDecl,
 )
@@ -173,6 +174,8 @@ def _once_only_kind(s: Statement) -> tuple[str, str] | None:
         return "optimize", "`optimize`"
     if isinstance(s, LostLinkDecl):
         return "lost link", "`lost link`"
+    if isinstance(s, SharePlansDecl):
+        return "share plans", "`share plans`"
     return None
 
 
@@ -260,6 +263,7 @@ class _Checker:
             geo=geo,
             network=network,
             lost_link=_lost_link(singles.get("lost link")),
+            share_plans="share plans" in singles,
         )
 
     # -- structure: E201, E206 -----------------------------------------------------

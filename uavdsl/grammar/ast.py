@@ -44,6 +44,7 @@ __all__ = [
     "TrafficDecl",
     "NETWORK_STATEMENTS",
     "LostLinkDecl",
+    "SharePlansDecl",
     "Statement",
     "MissionFile",
     "OBJECT_KINDS",
@@ -327,6 +328,14 @@ class LostLinkDecl:
     span: Span
 
 
+@dataclass(frozen=True)
+class SharePlansDecl:
+    """``share plans``: in simulation each agent tells its partners in contact the plans it
+    adopts, so they expect those rather than the mission plan (default: not shared)."""
+
+    span: Span
+
+
 Statement = (
     MissionDecl
     | RangeDecl
@@ -349,6 +358,7 @@ Statement = (
     | PictureSizeDecl
     | TrafficDecl
     | LostLinkDecl
+    | SharePlansDecl
 )
 
 

@@ -167,6 +167,10 @@ class AstBuilder:
         end = Span(self.path, kind.line, kind.column, kind.end_line, kind.end_column)
         return ast.LostLinkDecl(kind.value, self._span(keyword, end))
 
+    def share_plans_decl(self, children: list) -> ast.SharePlansDecl:
+        keyword, plans = children
+        return ast.SharePlansDecl(self._span(keyword, _token_span(plans)))
+
     # Event actions, as (kind, subjects, places) for event_decl.
 
     def node_action(self, children: list) -> tuple:

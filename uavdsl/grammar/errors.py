@@ -61,6 +61,7 @@ SYNTAX_TEMPLATES: dict[str, str] = {
     "picture": "picture size N",
     "traffic": "traffic NAME -> NAME rate N [from step N to step M]",
     "lost": "lost link return|hold",
+    "share": "share plans",
 }
 """The shape of each statement, by its first word (events: by their action word)."""
 

@@ -78,6 +78,7 @@ STATEMENT_KEYWORDS = (
     "picture",
     "traffic",
     "lost",
+    "share",
 )
 """The words that can start a statement, used to suggest a fix for an unknown one."""
 

@@ -63,6 +63,8 @@ KEYWORD_SCOPES: dict[str, tuple[str, ...]] = {
         "lost",
         "hold",
         "return",
+        "share",
+        "plans",
     ),
 }
 

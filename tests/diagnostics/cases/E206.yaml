@@ -61,6 +61,31 @@ fails:
       uav u1 at hb
       lost link return
     expect: ["8:1"]
+  - name: plans shared twice
+    mission: |
+      mission m
+      radio range 7
+      move range 3
+      share plans
+      base hb at (0, 0)
+      target t1 at (3, 0)
+      uav u1 at hb
+      share plans
+    expect: ["8:1"]
+  - name: plans shared again in an included file
+    files:
+      main.mission: |
+        mission m
+        radio range 7
+        move range 3
+        share plans
+        include "common.mission"
+        base hb at (0, 0)
+        target t1 at (3, 0)
+        uav u1 at hb
+      common.mission: |
+        share plans
+    expect: ["common.mission:1:1"]
 passes:
   - name: each singleton once
     mission: |
@@ -72,6 +97,7 @@ passes:
       horizon 20
       optimize staleness, length
       lost link hold
+      share plans
       base hb at (0, 0)
       target t1 at (3, 0)
       uav u1 at hb
