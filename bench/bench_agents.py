@@ -27,9 +27,12 @@ seconds, conflicts and budget hits: where the time goes.
 
 ``--uavs`` instead simulates the family's shape at 49 to 144 locations with 3
 and with 4 UAVs (``GRID``): which sizes simulate in under 10 s, and how much of
-the cost comes with the fourth UAV rather than with the map.
+the cost comes with the fourth UAV rather than with the map. Each size runs
+twice, the agents' plans not shared and shared (``share plans``), one after the
+other, and the ratio of their CPU times is printed (``--sharing`` runs one).
 
-    python bench/bench_agents.py [--quick] [--budgets] [--functions N] [--uavs] [--jobs N]
+    python bench/bench_agents.py [--quick] [--budgets] [--functions N] [--uavs [--sharing S]]
+                                 [--jobs N]
 
 ``--quick`` runs only the first scale instance. ``--jobs`` is how many agents
 reason at the same time (default: one per core); the first scale instance also
@@ -248,9 +251,8 @@ def announceable(report: SimulationReport) -> tuple[int, int]:
     diagnosis (a plan made at the diagnosis' own step has not been flown yet) at a step
     at which the diagnosing agent was in contact with it.
 
-    An estimate of what agents telling their new plans to the partners in contact would
-    save (they do not: each assumes the others follow the mission plan until it sees
-    otherwise).
+    An estimate, on a run without plan sharing, of what sharing would save; the
+    ``--uavs`` rows with plans shared measure it.
     """
     groups = {r.step: [set(g) for g in r.contact] for r in report.steps}
     plans = {u: [p.step for p in a.plans] for u, a in report.agents.items()}
@@ -276,43 +278,50 @@ def _heard(
     return bool(made) and any({uav, partner} <= g for g in groups.get(made[-1], []))
 
 
-def uav_grid(jobs: int | None) -> None:
-    """The goal's map: every size of ``GRID`` on ``jobs`` threads (None: one per core)."""
+def uav_grid(jobs: int | None, sharing: tuple[bool, ...]) -> None:
+    """The goal's map: every size of ``GRID`` on ``jobs`` threads (None: one per core),
+    with the agents' plans shared or not (``sharing``), one after the other per size."""
     rows = []
     print(
-        "mission | wall s | CPU s | calls | budget hits | explanations | naming a partner anew"
-        " | of which announceable | new plans | length | under 10 s"
+        "mission | plans shared | wall s | CPU s | calls | budget hits | explanations"
+        " | naming a partner anew | of which announceable | new plans | length | under 10 s"
+        " | CPU vs not shared"
     )
     for spec in GRID:
         mission, plan = scale_mission(spec)
-        t0, c0 = time.perf_counter(), time.process_time()
-        report = simulate(mission, plan, jobs=jobs)
-        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-        calls = [c for a in report.agents.values() for c in a.calls]
-        anew, spared = announceable(report)
-        row = {
-            "mission": spec.label,
-            "locations": len(mission.locations),
-            "uavs": len(mission.uavs),
-            "wall_s": round(wall, 3),
-            "cpu_s": round(cpu, 3),
-            "calls": len(calls),
-            "budget_hits": sum(1 for c in calls if c.stopped_by == "budget"),
-            "explanations": sum(len(a.explanations) for a in report.agents.values()),
-            "naming_a_partner_anew": anew,
-            "announceable": spared,
-            "replans": sum(a.replans for a in report.agents.values()),
-            "length": report.metrics.length,
-            "success": report.success,
-            "reproducible": report.reproducible,
-        }
-        rows.append(row)
-        print(
-            f"{row['mission']} | {wall:.1f} | {cpu:.1f} | {row['calls']} | {row['budget_hits']} | "
-            f"{row['explanations']} | {anew} | {spared} | {row['replans']} | {row['length']} | "
-            f"{wall < 10}",
-            flush=True,
-        )
+        alone: float | None = None
+        for shared in sharing:
+            t0, c0 = time.perf_counter(), time.process_time()
+            report = simulate(mission, plan, jobs=jobs, share_plans=shared)
+            wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+            calls = [c for a in report.agents.values() for c in a.calls]
+            anew, spared = announceable(report)
+            row = {
+                "mission": spec.label,
+                "locations": len(mission.locations),
+                "uavs": len(mission.uavs),
+                "share_plans": shared,
+                "wall_s": round(wall, 3),
+                "cpu_s": round(cpu, 3),
+                "calls": len(calls),
+                "budget_hits": sum(1 for c in calls if c.stopped_by == "budget"),
+                "explanations": sum(len(a.explanations) for a in report.agents.values()),
+                "naming_a_partner_anew": anew,
+                "announceable": spared,
+                "replans": sum(a.replans for a in report.agents.values()),
+                "length": report.metrics.length,
+                "success": report.success,
+                "reproducible": report.reproducible,
+            }
+            rows.append(row)
+            alone = cpu if not shared else alone
+            ratio = f"{cpu / alone:.2f}" if shared and alone else "-"
+            print(
+                f"{row['mission']} | {'yes' if shared else 'no'} | {wall:.1f} | {cpu:.1f} | "
+                f"{row['calls']} | {row['budget_hits']} | {row['explanations']} | {anew} | "
+                f"{spared} | {row['replans']} | {row['length']} | {wall < 10} | {ratio}",
+                flush=True,
+            )
     out = ROOT / "bench" / "results" / "agent-uavs.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"jobs": jobs, "runs": rows}, indent=2) + "\n")
@@ -334,9 +343,15 @@ def main() -> None:
     parser.add_argument(
         "--uavs", action="store_true", help="49-144 locations with 3 and 4 UAVs: the goal's map"
     )
+    parser.add_argument(
+        "--sharing",
+        choices=("off", "on", "both"),
+        default="both",
+        help="with --uavs: the agents' plans not shared, shared, or both (default)",
+    )
     args = parser.parse_args()
     if args.uavs:
-        uav_grid(args.jobs)
+        uav_grid(args.jobs, {"off": (False,), "on": (True,), "both": (False, True)}[args.sharing])
         return
     if args.budgets:
         budgets()

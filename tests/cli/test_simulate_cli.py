@@ -188,3 +188,23 @@ def test_a_hypothesis_repeated_over_steps_is_told_once_with_its_count():
     assert r.exit_code == 0, r.output
     assert "explains it by lost_transfer(hb,t1) at 3 steps" in r.output
     assert "lost_transfer(hb,t1), lost_transfer(hb,t1)" not in r.output
+
+
+def test_share_plans_in_the_file_or_on_the_command_line_and_its_override(tmp_path):
+    source = (MISSIONS / "relay_failure.mission").read_text(encoding="utf-8")
+    shared = tmp_path / "shared.mission"
+    shared.write_text(source + "\nshare plans\n", encoding="utf-8")
+    r = runner.invoke(app, ["simulate", str(shared)])
+    assert r.exit_code == 0, r.output
+    assert "replanning agents sharing their plans" in r.output.splitlines()[0]
+    assert "u2 hears u1's plan of step" in r.output
+    r = runner.invoke(app, ["simulate", str(shared), "--no-share-plans", "--format", "json"])
+    assert r.exit_code == 0, r.output
+    assert json.loads(r.output)["share_plans"] is False
+    r = runner.invoke(
+        app,
+        ["simulate", str(MISSIONS / "relay_failure.mission"), "--share-plans", "--format", "json"],
+    )
+    report = json.loads(r.output)
+    assert report["share_plans"] is True
+    assert any("heard" in a for step in report["steps"] for a in step["agents"].values())

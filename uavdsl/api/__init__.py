@@ -138,6 +138,7 @@ def simulate(
     seed: int = 0,
     time_limit: float | None = None,
     jobs: int | None = None,
+    share_plans: bool | None = None,
 ) -> SimulationReport:
     """Run ``plan`` (default: the ``strategy`` plan, made now) with one agent per UAV.
 
@@ -146,6 +147,7 @@ def simulate(
     went, ``report.to_dict()`` is the JSON report of ``uavdsl simulate``.
     ``jobs`` agents reason at the same time (default: one per core; pass 1 when
     you run several simulations in parallel yourself); it never changes the report.
+    ``share_plans`` overrides the mission's ``share plans`` (``None``: as the file says).
     """
     from uavdsl.runtime.simulation import simulate as run
     from uavdsl.solve import plan_mission
@@ -153,7 +155,9 @@ def simulate(
     if plan is None:
         plan = plan_mission(mission, strategy, time_limit=time_limit).plan
     limits = {} if time_limit is None else {"time_limit": time_limit}
-    return run(mission, plan, replan=replan, seed=seed, jobs=jobs, **limits)
+    return run(
+        mission, plan, replan=replan, seed=seed, jobs=jobs, share_plans=share_plans, **limits
+    )
 
 
 def story(report: SimulationReport) -> tuple[StoryLine, ...]:

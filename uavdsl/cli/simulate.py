@@ -158,6 +158,8 @@ def format_report_text(
         return _outcome_line(report)
     mission = report.mission
     mode = "replanning agents" if report.replan else "blind execution (--no-replan)"
+    if report.share_plans:
+        mode += " sharing their plans"
     predicted = report.predicted
     promise = (
         "which fails"
@@ -257,6 +259,14 @@ def simulate_command(
             "statements, else ideal; docs/network.md).",
         ),
     ] = None,
+    share_plans: Annotated[
+        bool | None,
+        typer.Option(
+            "--share-plans/--no-share-plans",
+            help="Agents tell their plans to the partners in radio contact (default: as the "
+            "mission's `share plans` says; docs/agents.md).",
+        ),
+    ] = None,
     jobs: Annotated[
         int | None,
         typer.Option(
@@ -300,6 +310,7 @@ def simulate_command(
             time_limit=agent_limit,
             network=radio,
             jobs=jobs,
+            share_plans=share_plans,
         )
     except CannotRun as exc:
         exit_cannot_run(exc)

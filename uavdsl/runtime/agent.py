@@ -9,7 +9,7 @@ an agent cannot read the ground truth by construction.
 
 The loop, one call of :meth:`Agent.decide` per step ``n``::
 
-    H := H + observe(n)
+    H := H + observe(n)                   # with plan sharing, + the plans heard
     if not consistent(H):                 # the paper's unexpected(H)
         H := explain(H)                   # the minimal exogenous actions
     if goal_achieved(H): stay, done
@@ -103,6 +103,9 @@ class Decision:
     note: str | None = None
     lost_link: str | None = None
     """The lost-link behaviour followed at this step (``return`` or ``hold``), if any."""
+    heard: tuple[tuple[str, int], ...] = ()
+    """The plans it heard at this step (plan sharing): each partner, and the step its
+    plan was made at."""
 
     @property
     def noteworthy(self) -> bool:
@@ -112,6 +115,7 @@ class Decision:
             or self.replanned
             or self.note
             or self.lost_link
+            or self.heard
         )
 
 
@@ -228,6 +232,7 @@ class Agent:
         seed: int = 0,
         reuse: bool = True,
         conflicts: int = CONFLICT_BUDGET,
+        share_plans: bool = False,
     ) -> None:
         self.uav = briefing.uav
         self.mission = briefing.mission
@@ -240,6 +245,7 @@ class Agent:
             reuse=reuse,
             bound=_furthest(briefing),
             conflicts=conflicts,
+            share_plans=share_plans,
         )
         self._path: dict[int, Point] = dict(enumerate(briefing.mission_plan[briefing.uav]))
         self._explanations: list[ExplanationRecord] = []
@@ -316,6 +322,9 @@ class Agent:
             return self.give_up(observation)
         r = self.reasoner
         literals = r.observe(observation)
+        for told in observation.told:
+            r.hear(told)
+        heard = tuple((t.uav, t.step) for t in observation.told)
         if not observation.radio:
             return self._radio_down(observation)
         unexpected: tuple[str, ...] = ()
@@ -370,6 +379,7 @@ class Agent:
                 unexpected=unexpected,
                 explanation=_texts(explanation),
                 note=note,
+                heard=heard,
             )
         replanned = False
         new_path: tuple[Point, ...] | None = None
@@ -406,6 +416,7 @@ class Agent:
             plan=new_path,
             note=note,
             lost_link=self.mission.lost_link if self._lost else None,
+            heard=heard,
         )
 
     def report(self) -> AgentReport:

@@ -16,7 +16,11 @@ What is observed, and how each item becomes fluent literals:
 - the other UAVs within sensing range: ``at(V, L)`` true, and for every location
   ``L`` within sensing range and every other UAV ``V`` not there,
   ``at(V, L)`` false;
-- when in contact with the base: ``has(B, T)`` true or false for every target.
+- when in contact with the base: ``has(B, T)`` true or false for every target;
+- with plan sharing on (``share plans``), the plans of the partners in contact
+  that it has not heard yet (:class:`ToldPlan`): they are not fluents, and
+  the agent's history takes them as its expectations of those partners
+  (:mod:`uavdsl.runtime.sharing`).
 """
 
 from __future__ import annotations
@@ -25,7 +29,7 @@ from dataclasses import dataclass
 
 from uavdsl.model import Point
 
-__all__ = ["Fluent", "ObservedLiteral", "Observation", "fluent_text", "literal_text"]
+__all__ = ["Fluent", "ObservedLiteral", "Observation", "ToldPlan", "fluent_text", "literal_text"]
 
 Fluent = tuple[str, ...] | tuple[str, str, Point]
 """A fluent as a plain tuple: ``("at", uav, (x, y))``, ``("down", node)``,
@@ -33,6 +37,16 @@ Fluent = tuple[str, ...] | tuple[str, str, Point]
 
 ObservedLiteral = tuple[Fluent, bool]
 """One observed value of one fluent: the paper's ``obs(F, true|false, S)`` without ``S``."""
+
+
+@dataclass(frozen=True)
+class ToldPlan:
+    """A plan told over the radio: ``uav`` was at ``path[0]`` at ``step`` and follows
+    ``path`` from then on, staying at its end."""
+
+    uav: str
+    step: int
+    path: tuple[Point, ...]
 
 
 @dataclass(frozen=True)
@@ -55,6 +69,8 @@ class Observation:
     seen: tuple[tuple[str, Point], ...]
     sensed: tuple[Point, ...]
     base_pictures: frozenset[str] | None
+    told: tuple[ToldPlan, ...] = ()
+    """The partners' plans heard at this step (plan sharing), sorted by partner."""
 
     def fluents(
         self,

@@ -44,7 +44,7 @@ from uavdsl.checks.lint import earliest_arrival
 from uavdsl.compile import compile_mission, strategy_modules
 from uavdsl.compile.terms import name_term, point_term, symbol_int, symbol_name, symbol_point
 from uavdsl.model import Mission, Point
-from uavdsl.runtime.observation import Fluent, Observation, ObservedLiteral
+from uavdsl.runtime.observation import Fluent, Observation, ObservedLiteral, ToldPlan
 from uavdsl.runtime.radio.channel import lossy_spots
 
 __all__ = [
@@ -318,9 +318,12 @@ class Reasoner:
         reuse: bool = True,
         bound: int | None = None,
         conflicts: int = CONFLICT_BUDGET,
+        share_plans: bool = False,
     ) -> None:
         self.mission = mission
         self.uav = uav
+        self.share_plans = share_plans
+        """Partners tell this agent their plans (:meth:`hear`; agent.lp's ``sharing``)."""
         self.time_limit = time_limit
         self.conflicts = conflicts
         self.seed = seed
@@ -353,7 +356,7 @@ class Reasoner:
         self._replan_modules = (*strategy_modules("aware", planner=False), REPLAN_MODULE)
         self._mission_plan = {v: tuple(p) for v, p in mission_plan.items()}
         self._parts: list[tuple[str, str, str, int]] = []
-        """History parts in order: (name, facts, rule part, step)."""
+        """History parts in order: (name, facts, rule part or "" for none, step)."""
         self._observed: set[int] = set()
         self._ignored: set[int] = set()
         self._accepted: tuple[tuple[clingo.Symbol, int], ...] = ()
@@ -363,6 +366,9 @@ class Reasoner:
         self._counter_model = False
         self._inconsistent: tuple[int, int] | None = None
         """(version, step) at which :meth:`plan_holds` found the history itself inconsistent."""
+        self._told: dict[str, dict[int, tuple[Point, ...]]] = {}
+        """The plans heard from each partner: the step each starts -> its path. Each holds
+        until the next one starts."""
         self._literals: dict[int, tuple[ObservedLiteral, ...]] = {}
         self._tried: dict[int, Point] = {}
         self._witness: tuple[int, int, frozenset[clingo.Symbol]] | None = None
@@ -393,6 +399,8 @@ class Reasoner:
             _fact("me", name_term(uav)),
         ]
         lines.append(_fact("horizon", _num(mission.horizon)))
+        if self.share_plans:
+            lines.append("sharing.")
         if _lossy(mission):
             lines.append("lossy_network.")  # transfer.lp: transfers may not complete
         for v in mission.uavs:
@@ -443,7 +451,7 @@ class Reasoner:
     @staticmethod
     def _add_part(ctl: clingo.Control, name: str, facts: str, rules: str, step: int) -> None:
         ctl.add(name, [], facts)
-        ctl.ground([(name, []), (rules, [_num(step)])])
+        ctl.ground([(name, []), *([(rules, [_num(step)])] if rules else [])])
 
     def _extend(self, name: str, facts: str, rules: str, step: int) -> None:
         self._parts.append((name, facts, rules, step))
@@ -478,6 +486,24 @@ class Reasoner:
             act = clingo.Function("move", [name_term(self.uav), point_term(move_to)])
             facts = _fact("hpd", act, _num(step)) + "\n"
         self._extend(f"hpd_{step}", facts, "did", step)
+
+    def hear(self, told: ToldPlan) -> None:
+        """Expect ``told.uav`` to follow the plan it told (plan sharing) from its step on.
+
+        The plan replaces what the agent expected of that partner from then on
+        (the mission plan, or an earlier told plan): agent.lp's ``told/2``,
+        ``told_from/2`` and ``told_move/3``, set by :meth:`_externals`. Where the
+        partner was when it made the plan is known too, and becomes a constraint of
+        the history, like an observation: if the agent believed it elsewhere, the
+        history asks for an explanation of how it got there.
+        """
+        if not self.share_plans:
+            raise ValueError(f"agent {self.uav} heard a plan, but plans are not shared")
+        self._told.setdefault(told.uav, {})[told.step] = told.path
+        self._version += 1
+        where = clingo.Function("at", [name_term(told.uav), point_term(told.path[0])])
+        fact = f":- not {clingo.Function('h', [where, _num(told.step)])}.\n"
+        self._extend(f"told_{told.uav}_{told.step}", fact, "", told.step)
 
     def ignore(self, step: int) -> None:
         """Set the observations of ``step`` aside for good (they could not be explained)."""
@@ -555,6 +581,20 @@ class Reasoner:
             # transfer.lp: the agent keeps custody of its pictures until it sees the base
             for s in range(self._base_seen + 1, self.bound + 1):
                 want[clingo.Function("custody", [_num(s)])] = True
+        # agent.lp's told/2, told_from/2, told_move/3: each plan a partner told holds
+        # from its step until the next one it told.
+        for v, plans in self._told.items():
+            name = name_term(v)
+            starts = sorted(plans)
+            for start, end in zip(starts, [*starts[1:], self.bound], strict=True):
+                path = plans[start]
+                want[clingo.Function("told_from", [name, _num(start)])] = True
+                for s in range(start, min(end, self.bound)):
+                    want[clingo.Function("told", [name, _num(s)])] = True
+                    k = s - start
+                    if k + 1 < len(path) and path[k + 1] != path[k]:
+                        move = [name, point_term(path[k + 1]), _num(s)]
+                        want[clingo.Function("told_move", move)] = True
         for s in self._observed - self._ignored:
             if heed_now or s != now:
                 want[clingo.Function("heed", [_num(s)])] = True
@@ -973,14 +1013,16 @@ class Reasoner:
     def _replan_instance(self, now: int, model: Sequence[clingo.Symbol]) -> str:
         """The facts of ``replan.lp``: the static mission and the state at ``now`` in ``model``.
 
-        The others' moves ahead are the rest of the mission plan, except for a UAV
-        that the accepted explanation says aborted or moves unpredictably: it stays.
+        The others' moves ahead are the rest of the plan each told (plan sharing) or
+        of the mission plan, except for a UAV that the accepted explanation says
+        aborted or moves unpredictably since: it stays.
         """
-        stays = {
-            symbol_name(e.arguments[0])
-            for e, _ in self._accepted
-            if e.match("aborted", 1) or e.match("unpredictable", 1)
-        }
+        stays = set()
+        for e, s in self._accepted:
+            if e.match("aborted", 1) or e.match("unpredictable", 1):
+                v = symbol_name(e.arguments[0])
+                if s >= max(self._told.get(v, {0: ()})):
+                    stays.add(v)
         lines = [self._static, _fact("me", name_term(self.uav))]
         step = _num(now)
         for sym in model:
@@ -988,14 +1030,17 @@ class Reasoner:
                 lines.append(_fact("start", *sym.arguments[0].arguments))
             elif sym.match("believed", 1):
                 lines.append(f"{sym}.")
-        for v, path in self._mission_plan.items():
+        for v, mission_path in self._mission_plan.items():
             if v == self.uav or v in stays:
                 continue
-            for s in range(now, min(len(path) - 1, self.horizon)):
-                if path[s + 1] != path[s]:
-                    lines.append(
-                        _fact("planned_move", name_term(v), point_term(path[s + 1]), _num(s - now))
-                    )
+            told = self._told.get(v, {0: mission_path})
+            start = max(told)
+            path = told[start]
+            for s in range(max(now, start), min(start + len(path) - 1, self.horizon)):
+                k = s - start
+                if path[k + 1] != path[k]:
+                    move = (name_term(v), point_term(path[k + 1]), _num(s - now))
+                    lines.append(_fact("planned_move", *move))
         for a, b in sorted(self.blocked_pairs):
             lines.append(_fact("blocked", point_term(a), point_term(b)))
             lines.append(_fact("blocked", point_term(b), point_term(a)))

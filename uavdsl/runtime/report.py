@@ -104,6 +104,8 @@ def _decision_dict(d: Decision) -> dict[str, Any]:
         out["note"] = d.note
     if d.lost_link:
         out["lost_link"] = d.lost_link
+    if d.heard:
+        out["heard"] = [{"uav": u, "step": s} for u, s in d.heard]
     return out
 
 
@@ -126,6 +128,8 @@ class SimulationReport:
     agents: Mapping[str, AgentReport]
     network: NetworkSummary | None = None
     """The unreliable network's counters (``None`` on the ideal network)."""
+    share_plans: bool = False
+    """The agents told their plans to the partners in radio contact (``share plans``)."""
 
     @property
     def success(self) -> bool:
@@ -143,6 +147,7 @@ class SimulationReport:
             "strategy": self.strategy,
             "seed": self.seed,
             "replan": self.replan,
+            "share_plans": self.share_plans,
             "success": self.success,
             "reproducible": self.reproducible,
             "metrics": _metrics(self.metrics),
@@ -168,6 +173,7 @@ def _header(report: SimulationReport) -> dict[str, Any]:
         "strategy": report.strategy,
         "seed": report.seed,
         "replan": report.replan,
+        "share_plans": report.share_plans,
         "horizon": m.horizon,
         "radio_range": m.radio_range,
         "move_range": m.move_range,

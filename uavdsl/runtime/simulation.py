@@ -33,6 +33,7 @@ from uavdsl.runtime.network import SimulatedNetwork, network_for
 from uavdsl.runtime.observation import Observation
 from uavdsl.runtime.reasoning import CONFLICT_BUDGET, SAFETY_NET_SECONDS
 from uavdsl.runtime.report import SimulationReport, StepRecord, UavRecord
+from uavdsl.runtime.sharing import PlanBoard
 from uavdsl.runtime.truth import GroundTruth, WorldState
 
 __all__ = [
@@ -196,6 +197,7 @@ def simulate(
     conflicts: int = DEFAULT_CONFLICTS,
     max_work: int = limits.MAX_REASONING_WORK,
     jobs: int | None = None,
+    share_plans: bool | None = None,
 ) -> SimulationReport:
     """Run ``plan`` in ``mission``'s real world with one agent per UAV.
 
@@ -217,18 +219,31 @@ def simulate(
     ``jobs`` is how many agents reason at the same time (default: the cores this
     process may use, see the module docstring); it changes how long the run takes,
     never its report. Pass 1 where simulations already run in parallel.
+
+    ``share_plans`` overrides the mission's ``share plans`` (``None``: the file's):
+    whether the agents tell their plans to the partners in radio contact
+    (:mod:`uavdsl.runtime.sharing`).
     """
     _check_plan(mission, plan)
     if replan:
         check_simulation_size(mission)
     world = GroundTruth(mission, network if network is not None else network_for(mission, seed))
+    sharing = replan and (mission.share_plans if share_plans is None else share_plans)
 
     def build(uav: str) -> Agent | BlindAgent:
         briefing = brief(mission, plan, uav)
         if not replan:
             return BlindAgent(briefing)
-        return Agent(briefing, time_limit=time_limit, seed=seed, reuse=reuse, conflicts=conflicts)
+        return Agent(
+            briefing,
+            time_limit=time_limit,
+            seed=seed,
+            reuse=reuse,
+            conflicts=conflicts,
+            share_plans=sharing,
+        )
 
+    board = PlanBoard({u: tuple(plan.paths[u]) for u in mission.uavs}) if sharing else None
     done: set[str] = set()
     steps: list[StepRecord] = []
     work = 0
@@ -240,14 +255,19 @@ def simulate(
         while True:
             state = world.state
             active = [u for u in mission.uavs if state.uavs[u].status == "active"]
+            observations = [world.observe(u) for u in active]
+            if board is not None:
+                observations = [board.deliver(o, active) for o in observations]
             turn_args = (
                 [agents[u] for u in active],
-                [world.observe(u) for u in active],
+                observations,
                 [work >= max_work] * len(active),
             )
             turns = _each(pool, _turn, *turn_args)
             decisions: dict[str, Decision] = dict(zip(active, turns, strict=True))
             done.update(u for u, d in decisions.items() if d.done)
+            if board is not None:
+                board.tell(decisions)
             steps.append(_record(state, world.recorder.received, decisions, done))
             work = sum(a.reasoner.work for a in agents.values() if isinstance(a, Agent))
             if world.recorder.done or state.step >= mission.horizon:
@@ -265,4 +285,5 @@ def simulate(
         steps=tuple(steps),
         agents={u: a.report() for u, a in agents.items()},
         network=world.network.summary(),
+        share_plans=sharing,
     )

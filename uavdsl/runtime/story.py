@@ -4,7 +4,8 @@
 ``docs/trace-format.md``, as :meth:`StepRecord.to_dict` writes them) into
 :class:`StoryLine` values: the world's events, the pictures taken, handed over
 between UAVs and delivered to the base, and, for every agent, what it noticed
-(in words: "u2 lost contact with hb and r1-r7"), how it explained it (its
+(in words: "u2 lost contact with hb and r1-r7"), the plans it heard from its
+partners when the mission shares them, how it explained it (its
 hypotheses in canonical sorted order), its new plan in one line ("back to r4's
 range, then to t3") and its notes. Steps at which none of that happens are
 folded into one line ("steps 11-30: u3 holds at (6, 9)"), and so are steps at
@@ -55,7 +56,7 @@ class StoryLine:
     ``step`` is the step it happens at (``last`` the end of a folded range of
     quiet steps, else equal to ``step``); ``who`` is a UAV's name or ``"world"``;
     ``kind`` says what the line tells (``quiet``, ``step``, ``event``, ``refused``,
-    ``take``, ``handover``, ``delivery``, ``noticed``, ``replanned``, ``note``,
+    ``take``, ``handover``, ``delivery``, ``noticed``, ``heard``, ``replanned``, ``note``,
     ``stopped``, ``lost-link``, ``done``, ``repeated``); ``text`` is the sentence.
     ``details`` are what ``-v`` adds: the raw observations ``obs(...)`` of a
     ``noticed`` line, the full path of a ``replanned`` line.
@@ -293,6 +294,8 @@ class _Planner:
     def __init__(self, mission: Mission, plan: Mapping[str, Sequence[Point]]) -> None:
         self.mission = mission
         self.plan = plan
+        self.told: dict[tuple[str, str], tuple[int, Sequence[Point]]] = {}
+        """(listener, teller) -> the step and path of the last plan it heard (plan sharing)."""
         self.r2 = mission.radio_range**2
         self.fixed = (mission.base, *mission.relays)
 
@@ -307,15 +310,17 @@ class _Planner:
                 best = (d, n)
         return None if best is None else best[1]
 
-    def planned(self, uav: str, step: int) -> Point:
-        path = self.plan.get(uav) or (self.mission.position[uav],)
-        return path[min(step, len(path) - 1)]
+    def planned(self, me: str, uav: str, step: int) -> Point:
+        """Where ``me`` expects ``uav`` at ``step``: on the plan it heard, or the mission plan."""
+        start, path = self.told.get((me, uav), (0, self.plan.get(uav) or ()))
+        path = path or (self.mission.position[uav],)
+        return path[min(max(step - start, 0), len(path) - 1)]
 
     def meets(self, me: str, p: Point, step: int, deviating: set[str]) -> str | None:
         for v in self.mission.uavs:
             if v == me or v in deviating:
                 continue
-            if squared_distance(p, self.planned(v, step)) <= self.r2:
+            if squared_distance(p, self.planned(me, v, step)) <= self.r2:
                 return v
         return None
 
@@ -402,6 +407,27 @@ def _note_lines(mission: Mission, uav: str, note: str, step: int) -> list[StoryL
             out.append(StoryLine(step, "note", uav, f"{uav}: {part}"))
         i += 1
     return out
+
+
+def _heard_line(
+    mission: Mission,
+    uav: str,
+    step: int,
+    heard: Sequence[Mapping[str, Any]],
+    made: Mapping[tuple[str, int], Sequence[Point]],
+    planner: _Planner,
+) -> StoryLine:
+    """``u2 hears u1's plan of step 15 and that u3 stays at (6, 9)`` (plan sharing)."""
+    parts = []
+    for h in heard:
+        teller, at = h["uav"], h["step"]
+        path = made.get((teller, at), ())
+        planner.told[(uav, teller)] = (at, path)
+        if len(set(path)) == 1:
+            parts.append(f"that {teller} stays at {mission.place_label(path[0])}")
+        else:
+            parts.append(f"{teller}'s plan of step {at}")
+    return StoryLine(step, "heard", uav, f"{uav} hears {_and(parts)}")
 
 
 def _lost_link(mission: Mission, part: str) -> str:
@@ -653,6 +679,8 @@ def story(
     prev: Mapping[str, Any] | None = None
     beliefs: dict[str, list[str]] = {}
     noticed: dict[str, frozenset[str]] = {}
+    made: dict[tuple[str, int], Sequence[Point]] = {}
+    """(UAV, step) -> the plan it made then (a stay once done): what partners may hear."""
     told: dict[str, tuple[int, tuple[tuple[str, str], ...] | None]] = {}
     """Each agent's last step with lines, and their signature."""
     repeats: dict[str, tuple[int, int, list[StoryLine]]] = {}
@@ -688,6 +716,8 @@ def story(
             explanation = a.get("explanation")
             if explanation is not None:
                 beliefs[u] = list(explanation)
+            if a.get("heard"):
+                lines.append(_heard_line(mission, u, step, a["heard"], made, planner))
             if unexpected:
                 said = noticed_text(mission, u, unexpected, known=noticed.get(u))
                 noticed[u] = _lost(unexpected) or noticed.get(u, frozenset())
@@ -696,6 +726,10 @@ def story(
                 )
             if explanation is not None:
                 said = _explanation_text(explanation)
+                if not explanation and a.get("heard"):
+                    # The plans just heard account for what it saw: no event is needed.
+                    tellers = _and([f"{h['uav']}'s" for h in a["heard"]])
+                    said = f"{tellers} plan{'s' if len(a['heard']) > 1 else ''} alone"
                 lines.append(StoryLine(step, "explanation", u, f"{u} explains it by {said}"))
             notes = _note_lines(mission, u, a["note"], step) if a.get("note") else []
             fallback = any(n.kind == "lost-link" for n in notes)
@@ -708,6 +742,10 @@ def story(
                 )
             for n in notes:
                 (done if n.kind == "done" else lines).append(n)
+            if a.get("replanned"):
+                made[(u, step)] = [tuple(p) for p in a.get("plan") or []]
+            elif any(n.kind == "done" for n in notes):
+                made[(u, step)] = [tuple(rec["uavs"][u]["at"])]
             if len(lines) > told_before:
                 blocks[u] = lines[told_before:]
         world = [line for line in lines if line.who == "world"] + stopped.get(step, []) + done

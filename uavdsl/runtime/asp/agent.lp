@@ -6,8 +6,10 @@
 % "aware"), plus, written by uavdsl/runtime/reasoning.py:
 %   me(U)                 this agent's UAV;
 %   other(V)              every other UAV;
-%   mission_move(V,M,S)   the mission plan moves V to M during step S;
-%   horizon(H)            the mission's last step.
+%   mission_move(V,M,S)   the mission plan moves V to M during step S (what the
+%                         agent expects of V until V tells it a plan of its own);
+%   horizon(H)            the mission's last step;
+%   sharing               the agents tell each other their plans (plan sharing).
 % Per step, in program parts grounded as the history grows:
 %   observed(s)   obs(F,true|false,s) facts: what the UAV observed at step s;
 %   did(s)        hpd(move(U,M),s): the move the UAV attempted during s.
@@ -24,13 +26,17 @@
 %   still(S)       S is now or later, in every call but plan_holds: the
 %                  agent makes no move then (see step(t));
 %   dating         explain's second call: the events of the explanation
-%                  found are fixed (pinned(E)), only their dates are chosen.
+%                  found are fixed (pinned(E)), only their dates are chosen;
+%   told(V,S), told_from(V,S), told_move(V,M,S)   the plans partners told
+%                  (plan sharing, see step(t)).
 % compute_plan itself runs on a program of its own, replan.lp, which starts
 % from that state.
 
 #program base.
 
 #external locating.
+% sharing: the mission shares plans (reasoning.py writes the fact; see step(t)).
+#defined sharing/0.
 
 % A radio node that is down from step 0 on: o(break(N),-1), so that even the
 % first observation can be explained.
@@ -94,11 +100,25 @@ o(E,t-1) :- accepted(E,t-1).
 % The other UAVs follow the mission plan, unless an exogenous action says
 % otherwise: halted(V,S) once V aborted, wild(V,S) once V moved unpredictably.
 halted(V,t-1) :- o(aborted(V),t-1).
-halted(V,t-1) :- halted(V,t-2), other(V).
+halted(V,t-1) :- halted(V,t-2), other(V), not told_from(V,t-1).
 wild(V,t-1) :- o(unpredictable(V),t-1).
-wild(V,t-1) :- wild(V,t-2), other(V).
+wild(V,t-1) :- wild(V,t-2), other(V), not told_from(V,t-1).
 
-o(move(V,M),t-1) :- mission_move(V,M,t-1), not halted(V,t-1), not wild(V,t-1).
+% Plan sharing (the mission's `share plans`; reasoning.py's hear): a partner V
+% told its plan made at step A. From A on, told(V,S) is on and V follows that
+% plan (told_move(V,M,S): its move during S) instead of the mission plan;
+% told_from(V,A) ends whatever V was believed to do before A (it stopped or
+% moved unpredictably: it made a plan since), though V may still abort or turn
+% unpredictable after A. Where V was at A is a constraint of the history
+% (reasoning.py adds it as a part of its own, like an observation).
+% Without sharing (no sharing fact) none of these is ground: the agent expects
+% the others to follow the mission plan, and its program holds nothing more.
+#external told(V,t-1) : other(V), sharing.
+#external told_from(V,t-1) : other(V), sharing.
+#external told_move(V,M,t-1) : other(V), location(M), sharing.
+
+o(move(V,M),t-1) :- mission_move(V,M,t-1), not told(V,t-1), not halted(V,t-1), not wild(V,t-1).
+o(move(V,M),t-1) :- told_move(V,M,t-1), told(V,t-1), not halted(V,t-1), not wild(V,t-1).
 % A UAV that moves unpredictably makes at most one move per step, anywhere.
 { o(move(V,M),t-1) : move_ok(V,M,t-1) } 1 :- wild(V,t-1).
 wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).

@@ -22,8 +22,9 @@
 %   believed(down(N))     the radio nodes that are down now;
 %   believed(has(N,T))    the pictures every node holds now;
 %   planned_move(V,M,S)   another UAV's move during step S from now: the rest
-%                         of the mission plan, none for a UAV that aborted or
-%                         moved unpredictably (it stays);
+%                         of the plan it told (plan sharing) or of the mission
+%                         plan, none for a UAV that aborted or moved
+%                         unpredictably since (it stays);
 %   blocked(L,M)          a neighbour pair the accepted explanation blocked
 %                         (o(block(L,M),S)), in both directions;
 %   lossy_network, lossy_spot(L)   as in transfer.lp.

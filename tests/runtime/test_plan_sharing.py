@@ -1,0 +1,118 @@
+"""Plan sharing (``share plans``): agents tell their plans to the partners in radio contact.
+
+The board's rules (who hears what, and when) are tested on hand-made decisions
+and observations; what a told plan changes in an agent's beliefs is tested on
+the paper's mission, run once with plans shared and once without.
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from tests.runtime.conftest import bundled
+from uavdsl.runtime.agent import Decision
+from uavdsl.runtime.observation import Observation, ToldPlan
+from uavdsl.runtime.reasoning import Reasoner
+from uavdsl.runtime.report import SimulationReport, trace_lines
+from uavdsl.runtime.sharing import PlanBoard
+from uavdsl.runtime.simulation import simulate
+from uavdsl.runtime.story import report_story
+
+MISSION_PLAN = {"u1": ((0, 0), (1, 0), (2, 0)), "u2": ((5, 5), (5, 4)), "u3": ((9, 9),)}
+
+
+def _observation(uav: str, step: int, contact: set[str]) -> Observation:
+    return Observation(step, uav, (0, 0), True, frozenset(), frozenset(contact), (), (), None)
+
+
+def test_a_partner_in_contact_hears_a_new_plan_once_and_a_partner_out_of_contact_later():
+    board = PlanBoard(MISSION_PLAN)
+    board.tell({"u1": Decision(3, (1, 1), replanned=True, plan=((1, 0), (1, 1)))})
+    active = {"u1", "u2", "u3"}
+    heard = board.deliver(_observation("u2", 4, {"u1"}), active)
+    assert heard.told == (ToldPlan("u1", 3, ((1, 0), (1, 1))),)
+    assert board.deliver(_observation("u2", 5, {"u1"}), active).told == ()
+    assert board.deliver(_observation("u3", 5, set()), active).told == ()
+    assert board.deliver(_observation("u3", 6, {"u1", "u2"}), active).told == heard.told
+
+
+def test_nothing_is_told_before_a_new_plan_nor_by_a_uav_out_of_its_controllers_command():
+    board = PlanBoard(MISSION_PLAN)
+    assert board.deliver(_observation("u2", 1, {"u1"}), {"u1", "u2"}).told == ()
+    board.tell({"u1": Decision(3, (1, 1), replanned=True, plan=((1, 0), (1, 1)))})
+    assert board.deliver(_observation("u2", 4, {"u1"}), {"u2"}).told == ()  # u1 aborted
+
+
+def test_a_uav_done_tells_that_it_stays_unless_its_plan_already_ends_there():
+    board = PlanBoard(MISSION_PLAN)
+    board.tell({"u1": Decision(2, (2, 0), done=True), "u2": Decision(2, (5, 5), done=True)})
+    told = board.deliver(_observation("u3", 3, {"u1", "u2"}), {"u1", "u2", "u3"}).told
+    # u1 is where its mission plan ends, from its last step on; u2 stops short of it.
+    assert told == (ToldPlan("u2", 2, ((5, 5),)),)
+
+
+def test_an_agent_whose_partners_do_not_share_refuses_a_told_plan():
+    mission, plan = bundled("relay_failure")
+    reasoner = Reasoner(mission, "u1", plan.paths)
+    with pytest.raises(ValueError, match="plans are not shared"):
+        reasoner.hear(ToldPlan("u2", 0, (mission.position["u2"],)))
+
+
+@pytest.fixture(scope="module")
+def runs() -> dict[bool, SimulationReport]:
+    mission, plan = bundled("relay_failure")
+    return {shared: simulate(mission, plan, share_plans=shared) for shared in (False, True)}
+
+
+def _heard(report: SimulationReport) -> list[tuple[int, str, list[dict[str, object]]]]:
+    out = []
+    for line in trace_lines(report):
+        rec = json.loads(line)
+        for uav, agent in rec.get("agents", {}).items():
+            if "heard" in agent:
+                out.append((rec["step"], uav, agent["heard"]))
+    return out
+
+
+def test_without_sharing_nothing_is_heard_and_the_report_says_so(runs):
+    report = runs[False]
+    assert not report.share_plans and report.to_dict()["share_plans"] is False
+    assert _heard(report) == []
+    assert not any(line.kind == "heard" for line in report_story(report))
+
+
+def test_partners_meeting_again_hear_each_others_plans_and_the_trace_records_them(runs):
+    report = runs[True]
+    assert report.share_plans and report.to_dict()["share_plans"] is True
+    u1_plan = report.agents["u1"].plans[0].step
+    u2_plan = report.agents["u2"].plans[0].step
+    heard = _heard(report)
+    assert (u2_plan + 1, "u1", [{"uav": "u2", "step": u2_plan}]) in heard
+    assert (u2_plan + 1, "u2", [{"uav": "u1", "step": u1_plan}]) in heard
+    texts = [line.text for line in report_story(report) if line.kind == "heard"]
+    assert f"u2 hears u1's plan of step {u1_plan}" in texts
+
+
+def test_a_told_plan_replaces_an_explanation_and_spares_a_diagnosis(runs):
+    alone, shared = runs[False], runs[True]
+    # u2 had explained u1's absence by aborted(u1); u1's plan accounts for it.
+    meeting = next(s for s, u, _ in _heard(shared) if u == "u2")
+    again = next(e for e in shared.agents["u2"].explanations if e.step == meeting)
+    assert again.hypotheses == ()
+    story = [line.text for line in report_story(shared) if line.step == meeting]
+    assert any(t.endswith("explains it by u1's plan alone") for t in story)
+    # u1, told where u2 went and that it stays, is surprised no more after the meeting.
+    assert [e.step for e in shared.agents["u1"].explanations] == [
+        alone.agents["u1"].explanations[0].step
+    ]
+    count = {k: sum(len(a.explanations) for a in r.agents.values()) for k, r in runs.items()}
+    assert count[True] < count[False]
+    assert shared.success
+
+
+def test_a_run_with_plans_shared_is_reproducible_byte_for_byte(runs):
+    mission, plan = bundled("relay_failure")
+    again = simulate(mission, plan, share_plans=True, jobs=1)
+    assert list(trace_lines(again)) == list(trace_lines(runs[True]))
