@@ -415,14 +415,12 @@ def _heard_line(
     step: int,
     heard: Sequence[Mapping[str, Any]],
     made: Mapping[tuple[str, int], Sequence[Point]],
-    planner: _Planner,
 ) -> StoryLine:
     """``u2 hears u1's plan of step 15 and that u3 stays at (6, 9)`` (plan sharing)."""
     parts = []
     for h in heard:
         teller, at = h["uav"], h["step"]
         path = made.get((teller, at), ())
-        planner.told[(uav, teller)] = (at, path)
         if len(set(path)) == 1:
             parts.append(f"that {teller} stays at {mission.place_label(path[0])}")
         else:
@@ -716,8 +714,10 @@ def story(
             explanation = a.get("explanation")
             if explanation is not None:
                 beliefs[u] = list(explanation)
+            for h in a.get("heard", []):
+                planner.told[(u, h["uav"])] = (h["step"], made.get((h["uav"], h["step"]), ()))
             if a.get("heard"):
-                lines.append(_heard_line(mission, u, step, a["heard"], made, planner))
+                lines.append(_heard_line(mission, u, step, a["heard"], made))
             if unexpected:
                 said = noticed_text(mission, u, unexpected, known=noticed.get(u))
                 noticed[u] = _lost(unexpected) or noticed.get(u, frozenset())
