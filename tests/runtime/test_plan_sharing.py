@@ -16,7 +16,7 @@ from uavdsl.runtime.agent import Decision
 from uavdsl.runtime.observation import Observation, ToldPlan
 from uavdsl.runtime.reasoning import Reasoner
 from uavdsl.runtime.report import SimulationReport, trace_lines
-from uavdsl.runtime.sharing import PlanBoard
+from uavdsl.runtime.sharing import PlanBoard, yields_to
 from uavdsl.runtime.simulation import simulate
 from uavdsl.runtime.story import report_story
 
@@ -38,6 +38,20 @@ def test_a_partner_in_contact_hears_a_new_plan_once_and_a_partner_out_of_contact
     assert board.deliver(_observation("u3", 6, {"u1", "u2"}), active).told == heard.told
 
 
+def test_a_partner_met_again_hears_every_plan_it_missed_in_the_order_made():
+    board = PlanBoard(MISSION_PLAN)
+    first, second = ((1, 0), (1, 1)), ((1, 2), (2, 2))
+    active = {"u1", "u2", "u3"}
+    board.tell({"u1": Decision(3, (1, 1), replanned=True, plan=first)})
+    assert board.deliver(_observation("u2", 4, {"u1"}), active).told == (ToldPlan("u1", 3, first),)
+    board.tell({"u1": Decision(5, (2, 2), replanned=True, plan=second)})
+    assert board.deliver(_observation("u2", 6, {"u1"}), active).told == (ToldPlan("u1", 5, second),)
+    assert board.deliver(_observation("u3", 6, {"u1"}), active).told == (
+        ToldPlan("u1", 3, first),
+        ToldPlan("u1", 5, second),
+    )
+
+
 def test_nothing_is_told_before_a_new_plan_nor_by_a_uav_out_of_its_controllers_command():
     board = PlanBoard(MISSION_PLAN)
     assert board.deliver(_observation("u2", 1, {"u1"}), {"u1", "u2"}).told == ()
@@ -51,6 +65,21 @@ def test_a_uav_done_tells_that_it_stays_unless_its_plan_already_ends_there():
     told = board.deliver(_observation("u3", 3, {"u1", "u2"}), {"u1", "u2", "u3"}).told
     # u1 is where its mission plan ends, from its last step on; u2 stops short of it.
     assert told == (ToldPlan("u2", 2, ((5, 5),)),)
+
+
+UAVS = ("u1", "u2", "u3")
+
+
+def test_of_two_plans_made_at_the_same_step_the_later_uav_lets_the_earlier_replan_first():
+    crossing = (ToldPlan("u1", 7, ((0, 0),)),)
+    assert yields_to("u2", UAVS, 7, crossing) == "u1"
+    assert yields_to("u2", UAVS, 9, crossing) == "u1"  # u1 could not know u2's plan either
+    assert yields_to("u1", UAVS, 7, (ToldPlan("u2", 7, ((0, 0),)),)) is None
+
+
+def test_a_plan_made_knowing_the_listeners_or_on_the_mission_plan_is_replanned_for_at_once():
+    assert yields_to("u2", UAVS, 5, (ToldPlan("u1", 7, ((0, 0),)),)) is None
+    assert yields_to("u2", UAVS, None, (ToldPlan("u1", 7, ((0, 0),)),)) is None
 
 
 def test_an_agent_whose_partners_do_not_share_refuses_a_told_plan():

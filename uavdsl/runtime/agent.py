@@ -39,7 +39,7 @@ from types import MappingProxyType
 
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Plan
-from uavdsl.runtime.observation import Observation, literal_text
+from uavdsl.runtime.observation import Observation, ToldPlan, literal_text
 from uavdsl.runtime.reasoning import (
     CONFLICT_BUDGET,
     SAFETY_NET_SECONDS,
@@ -49,6 +49,7 @@ from uavdsl.runtime.reasoning import (
     Reasoner,
 )
 from uavdsl.runtime.routes import shortest_path
+from uavdsl.runtime.sharing import yields_to
 
 __all__ = [
     "AgentBriefing",
@@ -284,6 +285,10 @@ class Agent:
             return "lost link: holds where it is"
         return "lost link: returns to the base"
 
+    def _yields_to(self, told: tuple[ToldPlan, ...]) -> str | None:
+        mine = self._plans[-1].step if self._plans else None
+        return yields_to(self.uav, self.mission.uavs, mine, told)
+
     def _radio_down(self, observation: Observation) -> Decision:
         """A step with the UAV's own radio down: follow the lost-link behaviour, no reasoning."""
         return self._without_reasoning(observation, "radio", "its radio is down")
@@ -330,6 +335,7 @@ class Agent:
         unexpected: tuple[str, ...] = ()
         explanation: Explanation | None = None
         notes: list[str] = []
+        yielded = False
         resumed = self._lost == "radio"
         if resumed:
             self._lost = None
@@ -343,6 +349,11 @@ class Agent:
             consistent = r.consistent(n)
             if consistent is None:
                 notes.append(f"the reality check {r.stop_reason}; replanning")
+            elif consistent and (first := self._yields_to(observation.told)) is not None:
+                yielded = True
+                notes.append(
+                    f"{first}'s plan crosses its own: it keeps it a step while {first} replans"
+                )
             elif consistent:
                 notes.append("the plan no longer reaches the goal in any model of the history")
             else:
@@ -383,7 +394,7 @@ class Agent:
             )
         replanned = False
         new_path: tuple[Point, ...] | None = None
-        if holds is False or (resumed and holds):
+        if (holds is False and not yielded) or (resumed and holds):
             outcome = r.compute_plan(n)
             if r.calls[-1].stopped_by is not None:
                 notes.append(f"the plan search {r.stop_reason}")

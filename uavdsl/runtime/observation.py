@@ -70,7 +70,8 @@ class Observation:
     sensed: tuple[Point, ...]
     base_pictures: frozenset[str] | None
     told: tuple[ToldPlan, ...] = ()
-    """The partners' plans heard at this step (plan sharing), sorted by partner."""
+    """The partners' plans heard at this step (plan sharing): by partner, each partner's
+    in the order it made them."""
 
     def fluents(
         self,

@@ -4,7 +4,10 @@ With plan sharing on, every agent tells each plan it adopts, and once its goal
 is achieved that it stays, to the partners it is in radio contact with,
 directly or through relays and other UAVs. A partner hears a plan at the first
 step after it was made at which the two are in contact, once per plan, and
-from then on expects that UAV to follow it instead of the mission plan
+with it every earlier plan of that UAV it missed while out of contact, so that
+it knows the UAV's whole course since the mission plan. From then on it
+expects that UAV to follow the last plan instead of the mission plan, and
+believes it followed the earlier ones in turn
 (:meth:`uavdsl.runtime.reasoning.Reasoner.hear`). Plans travel with the radio
 beacons, so what is heard depends on contact alone, never on the network's
 losses or its bandwidth; a UAV no longer under its controller's command
@@ -19,50 +22,76 @@ still learns about the world through its observations alone.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Collection, Mapping
+from collections.abc import Collection, Mapping, Sequence
+from typing import TYPE_CHECKING
 
 from uavdsl.model import Point
-from uavdsl.runtime.agent import Decision
 from uavdsl.runtime.observation import Observation, ToldPlan
 
-__all__ = ["PlanBoard"]
+if TYPE_CHECKING:  # the agent module uses yields_to below
+    from uavdsl.runtime.agent import Decision
+
+__all__ = ["PlanBoard", "yields_to"]
 
 
 class PlanBoard:
-    """Every UAV's last told plan, and which partner has heard which."""
+    """Every UAV's told plans, and how far each partner has heard them."""
 
     def __init__(self, mission_plan: Mapping[str, tuple[Point, ...]]) -> None:
-        self._latest = {u: ToldPlan(u, 0, path) for u, path in mission_plan.items()}
-        """Each UAV's plan as its partners may know it: the mission plan until it tells one."""
-        self._told: set[str] = set()
-        self._heard: set[tuple[str, str, int]] = set()
-        """(listener, teller, the step of the teller's plan)."""
+        self._told: dict[str, list[ToldPlan]] = {
+            u: [ToldPlan(u, 0, path)] for u, path in mission_plan.items()
+        }
+        """Each UAV's plans in the order made, the mission plan first (never told: every
+        agent knows it)."""
+        self._heard: dict[tuple[str, str], int] = {}
+        """(listener, teller) -> how many of the teller's plans the listener knows."""
 
     def tell(self, decisions: Mapping[str, Decision]) -> None:
         """Take the plans adopted at this step: a new plan, or a stay once done."""
         for uav, d in decisions.items():
             if d.plan is not None or (d.done and not self._stays(uav, d.step, d.move_to)):
-                self._latest[uav] = ToldPlan(uav, d.step, d.plan or (d.move_to,))
-                self._told.add(uav)
+                self._told[uav].append(ToldPlan(uav, d.step, d.plan or (d.move_to,)))
 
     def _stays(self, uav: str, step: int, at: Point) -> bool:
-        """Whether ``uav``'s plan as known already has it stay at ``at`` from ``step`` on."""
-        told = self._latest[uav]
-        return told.path[-1] == at and step - told.step >= len(told.path) - 1
+        """Whether ``uav``'s last plan already has it stay at ``at`` from ``step`` on."""
+        last = self._told[uav][-1]
+        return last.path[-1] == at and step - last.step >= len(last.path) - 1
 
     def deliver(self, observation: Observation, tellers: Collection[str]) -> Observation:
         """``observation`` with the plans its UAV hears now: those of ``tellers`` (the UAVs
-        under their controller's command) in contact with it that it has not heard yet."""
-        heard = []
+        under their controller's command) in contact with it that it has not heard yet,
+        each teller's in the order they were made."""
+        heard: list[ToldPlan] = []
         for v in sorted(observation.in_contact):
-            if v not in self._told or v not in tellers:
+            if v not in tellers:  # a relay or the base, or a UAV that tells nothing
                 continue
-            told = self._latest[v]
-            key = (observation.uav, v, told.step)
-            if key in self._heard:
-                continue
-            self._heard.add(key)
-            heard.append(told)
+            key = (observation.uav, v)
+            plans = self._told[v]
+            heard.extend(plans[self._heard.get(key, 1) :])
+            self._heard[key] = len(plans)
         if not heard:
             return observation
         return dataclasses.replace(observation, told=tuple(heard))
+
+
+def yields_to(
+    uav: str, uavs: Sequence[str], own_plan: int | None, told: Sequence[ToldPlan]
+) -> str | None:
+    """The partner that ``uav`` lets replan first when a plan it just heard breaks its own.
+
+    Two partners that replan at the same step each plan on the other's old plan;
+    meeting again, each hears a plan that breaks its own, and both would replan
+    again, on each other's stale plans, step after step (on the bench's
+    144-location mission with 3 UAVs, two of them swapped roles for six steps).
+    So the one later in the mission's UAV order (``uavs``) keeps its plan for a
+    step when a plan it heard was made no later than its own (made at step
+    ``own_plan``; ``None``: it flies the mission plan, which every partner knows):
+    that partner could not know it, hears it now too, and replans on it; the next
+    step shows whether ``uav``'s plan holds then. ``None``: replan now.
+    """
+    if own_plan is None:
+        return None
+    for plan in told:
+        if plan.step <= own_plan and uavs.index(plan.uav) < uavs.index(uav):
+            return plan.uav
+    return None

@@ -416,15 +416,19 @@ def _heard_line(
     heard: Sequence[Mapping[str, Any]],
     made: Mapping[tuple[str, int], Sequence[Point]],
 ) -> StoryLine:
-    """``u2 hears u1's plan of step 15 and that u3 stays at (6, 9)`` (plan sharing)."""
-    parts = []
+    """``u2 hears u1's plans of steps 6 and 15 and that u3 stays at (6, 9)`` (plan sharing)."""
+    steps: dict[str, list[int]] = {}
     for h in heard:
-        teller, at = h["uav"], h["step"]
-        path = made.get((teller, at), ())
-        if len(set(path)) == 1:
+        steps.setdefault(h["uav"], []).append(h["step"])
+    parts = []
+    for teller, at in steps.items():
+        path = made.get((teller, at[0]), ())
+        if len(at) == 1 and len(set(path)) == 1:
             parts.append(f"that {teller} stays at {mission.place_label(path[0])}")
+        elif len(at) == 1:
+            parts.append(f"{teller}'s plan of step {at[0]}")
         else:
-            parts.append(f"{teller}'s plan of step {at}")
+            parts.append(f"{teller}'s plans of steps {_and([str(s) for s in at])}")
     return StoryLine(step, "heard", uav, f"{uav} hears {_and(parts)}")
 
 
