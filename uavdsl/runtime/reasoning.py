@@ -925,10 +925,11 @@ class Reasoner:
         the state at ``now`` from it. ``compute_plan`` then optimizes, in
         a program of its own (``asp/replan.lp``) that starts from that state, the
         objectives of the agent's plan; core-guided optimization proves their
-        bounds quickly. The others follow the mission plan, stay where they are
-        when they aborted or moved unpredictably. When no plan reaches the goal
-        within the steps ground so far, it grounds up to the lookahead and plans
-        again; when none does by then, the plan delivers as many pictures as it can.
+        bounds quickly. The others follow the plan they told or the mission plan,
+        stay where they are when they aborted or moved unpredictably since. When
+        no plan reaches the goal within the steps ground so far, it grounds up to
+        the lookahead and plans again; when none does by then, the plan delivers
+        as many pictures as it can.
         """
         located = self._solve("locate", now, self._externals(now, locating=True), optimize=False)
         if not located.has_model:
