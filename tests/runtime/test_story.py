@@ -187,3 +187,28 @@ def test_a_step_with_news_of_its_own_is_told_in_full():
     at7 = [line.kind for line in lines if line.step == 7]
     assert "event" in at7 and "explanation" in at7
     assert [line.kind for line in lines if line.who == "u2"].count("explanation") == 2
+
+
+def test_plans_heard_are_told_grouped_by_teller_and_can_stand_for_an_explanation():
+    m = paper_mission()
+    path = [(0, 0), (3, 3), (6, 6), (6, 6), (6, 6)]
+    agents = {
+        1: {"u1": {"replanned": True, "plan": [[3, 3], [6, 6]]}},
+        2: {"u1": {"replanned": True, "plan": [[6, 6], [9, 9]]}},
+        3: {
+            "u1": {"note": "goal achieved as far as it knows: stays"},
+            "u2": {"heard": [{"uav": "u1", "step": 1}, {"uav": "u1", "step": 2}]},
+        },
+        4: {
+            "u2": {
+                "heard": [{"uav": "u1", "step": 3}],
+                "unexpected": ["obs(at(u1,(6,6)),true,4)"],
+                "explanation": [],
+            }
+        },
+    }
+    lines = build_trace(m, {"u1": path, "u2": path}, steps=4, agents=agents)
+    told = [(line.step, line.kind, line.text) for line in story(m, lines[0]["plan"], lines[1:-1])]
+    assert (3, "heard", "u2 hears u1's plans of steps 1 and 2") in told
+    assert (4, "heard", "u2 hears that u1 stays at r3") in told
+    assert (4, "explanation", "u2 explains it by u1's plan alone") in told

@@ -732,7 +732,7 @@ def story(
                 said = _explanation_text(explanation)
                 if not explanation and a.get("heard"):
                     # The plans just heard account for what it saw: no event is needed.
-                    tellers = _and([f"{h['uav']}'s" for h in a["heard"]])
+                    tellers = _and([f"{v}'s" for v in dict.fromkeys(h["uav"] for h in a["heard"])])
                     said = f"{tellers} plan{'s' if len(a['heard']) > 1 else ''} alone"
                 lines.append(StoryLine(step, "explanation", u, f"{u} explains it by {said}"))
             notes = _note_lines(mission, u, a["note"], step) if a.get("note") else []
