@@ -165,7 +165,7 @@ def test_the_log_shows_what_the_agents_did_up_to_the_step(browser, replay, tmp_p
     future = [a for tag, a, _ in dom.elements if a.get("class") == "future"]
     assert future and all(int(a["data-step"]) > 6 for a in future)
     # u1's surprise at step 8 is not shown yet
-    assert ("u1", "explanation") in [(a["data-who"], a["data-kind"]) for a in future]
+    assert ("u1", "unexpected") in [(a["data-who"], a["data-kind"]) for a in future]
     (_, _, text) = dom.one(id="step-events")
     assert "u2 explains it by break(r5)" in text and "u2 replans: " in text
 

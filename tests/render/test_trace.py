@@ -72,6 +72,7 @@ def test_the_example_lines_of_the_format_document_parse():
         (lambda ls: ls[2]["uavs"]["u1"].update(status="asleep"), 3, "status must be one of"),
         (lambda ls: ls[2].update(links=[["hb"]]), 3, "a pair is [name, name]"),
         (lambda ls: ls.append({"step": 99}), 14, "nothing may follow the summary"),
+        (lambda ls: ls[2].update(agents={"u1": {"heard": [{"uav": "u2"}]}}), 3, "u1 heard"),
     ],
 )
 def test_a_malformed_line_is_reported_at_its_line(mutate, line, words):

@@ -12,13 +12,14 @@ import json
 import pytest
 
 from tests.runtime.conftest import bundled
+from uavdsl.render.trace import parse_trace
 from uavdsl.runtime.agent import Decision
 from uavdsl.runtime.observation import Observation, ToldPlan
 from uavdsl.runtime.reasoning import Reasoner
 from uavdsl.runtime.report import SimulationReport, trace_lines
 from uavdsl.runtime.sharing import PlanBoard, yields_to
 from uavdsl.runtime.simulation import simulate
-from uavdsl.runtime.story import report_story
+from uavdsl.runtime.story import report_story, story
 
 MISSION_PLAN = {"u1": ((0, 0), (1, 0), (2, 0)), "u2": ((5, 5), (5, 4)), "u3": ((9, 9),)}
 
@@ -145,3 +146,12 @@ def test_a_run_with_plans_shared_is_reproducible_byte_for_byte(runs):
     mission, plan = bundled("relay_failure")
     again = simulate(mission, plan, share_plans=True, jobs=1)
     assert list(trace_lines(again)) == list(trace_lines(runs[True]))
+
+
+def test_the_replay_page_s_log_tells_the_story_of_the_command_line_word_for_word(runs):
+    # The replay reads the trace back (uavdsl render): what it leaves out of an agent's
+    # entry must not turn up as words ("explains it by nothing" at a step with none).
+    for report in runs.values():
+        trace = parse_trace("".join(line + "\n" for line in trace_lines(report)), "run.jsonl")
+        plan = {u: [tuple(p) for p in path] for u, path in trace.header["plan"].items()}
+        assert story(report.mission, plan, trace.steps) == report_story(report)

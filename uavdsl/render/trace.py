@@ -291,14 +291,35 @@ def _agents(value: Any, where: str) -> dict[str, dict[str, Any]]:
         replanned = entry.get("replanned", False)
         if not isinstance(replanned, bool):
             raise _Bad(f"{w}: 'replanned' must be true or false")
-        out[name] = {
+        agent: dict[str, Any] = {
             "unexpected": _strings(entry.get("unexpected", []), w + " unexpected"),
-            "explanation": _strings(entry.get("explanation", []), w + " explanation"),
             "replanned": replanned,
             "plan": [_point(p, w + " plan") for p in entry.get("plan") or []],
             "note": note if isinstance(note, str) else None,
         }
+        # An explanation that is absent (no diagnosis at this step) is not an empty one
+        # (a diagnosis that found no event needed): the story tells only the latter.
+        if "explanation" in entry:
+            agent["explanation"] = _strings(entry["explanation"], w + " explanation")
+        if "heard" in entry:
+            agent["heard"] = _heard(entry["heard"], w + " heard")
+        if isinstance(entry.get("lost_link"), str):
+            agent["lost_link"] = entry["lost_link"]
+        out[name] = agent
     return out
+
+
+def _heard(value: Any, where: str) -> list[dict[str, Any]]:
+    """The plans an agent heard (plan sharing): ``[{"uav": "u1", "step": 15}]``."""
+    if not isinstance(value, list) or not all(
+        isinstance(h, dict)
+        and isinstance(h.get("uav"), str)
+        and isinstance(h.get("step"), int)
+        and not isinstance(h.get("step"), bool)
+        for h in value
+    ):
+        raise _Bad(f'{where}: expected a list of {{"uav": NAME, "step": N}}')
+    return [{"uav": h["uav"], "step": h["step"]} for h in value]
 
 
 def _strings(value: Any, where: str) -> list[str]:
