@@ -105,8 +105,9 @@ wild(V,t-1) :- o(unpredictable(V),t-1).
 wild(V,t-1) :- wild(V,t-2), other(V), not told_from(V,t-1).
 
 % Plan sharing (the mission's `share plans`; reasoning.py's hear): a partner V
-% told its plan made at step A. From A on, told(V,S) is on and V follows that
-% plan (told_move(V,M,S): its move during S) instead of the mission plan;
+% told its plan made at step A. From A on, until the next plan V told, told(V,S)
+% is on and V follows that plan (told_move(V,M,S): its move during S) instead
+% of the mission plan;
 % told_from(V,A) ends whatever V was believed to do before A (it stopped or
 % moved unpredictably: it made a plan since), though V may still abort or turn
 % unpredictable after A. Where V was at A is a constraint of the history
