@@ -83,6 +83,19 @@ def test_a_plan_made_knowing_the_listeners_or_on_the_mission_plan_is_replanned_f
     assert yields_to("u2", UAVS, None, (ToldPlan("u1", 7, ((0, 0),)),)) is None
 
 
+def test_a_new_plan_on_the_course_already_told_is_no_news():
+    board = PlanBoard(MISSION_PLAN)
+    active = {"u1", "u2", "u3"}
+    # The mission plan's own course, then a stay where the last plan ends: nothing to tell.
+    board.tell({"u1": Decision(1, (2, 0), replanned=True, plan=((1, 0), (2, 0)))})
+    board.tell({"u1": Decision(4, (2, 0), replanned=True, plan=((2, 0),))})
+    assert board.deliver(_observation("u2", 5, {"u1"}), active).told == ()
+    board.tell({"u1": Decision(5, (2, 1), replanned=True, plan=((2, 0), (2, 1)))})
+    assert board.deliver(_observation("u2", 6, {"u1"}), active).told == (
+        ToldPlan("u1", 5, ((2, 0), (2, 1))),
+    )
+
+
 def test_an_agent_whose_partners_do_not_share_refuses_a_told_plan():
     mission, plan = bundled("relay_failure")
     reasoner = Reasoner(mission, "u1", plan.paths)

@@ -1,7 +1,8 @@
 """Plans told over the radio (the mission's ``share plans``, docs/agents.md).
 
 With plan sharing on, every agent tells each plan it adopts, and once its goal
-is achieved that it stays, to the partners it is in radio contact with,
+is achieved that it stays, to the partners it is in radio contact with (a plan
+on the course its last one already told is no news, and is not told),
 directly or through relays and other UAVs. A partner hears a plan at the first
 step after it was made at which the two are in contact, once per plan, and
 with it every earlier plan of that UAV it missed while out of contact, so that
@@ -47,15 +48,14 @@ class PlanBoard:
         """(listener, teller) -> how many of the teller's plans the listener knows."""
 
     def tell(self, decisions: Mapping[str, Decision]) -> None:
-        """Take the plans adopted at this step: a new plan, or a stay once done."""
+        """Take the plans adopted at this step, a new plan or a stay once done, unless
+        the UAV's last plan already has it fly that course (then there is no news)."""
         for uav, d in decisions.items():
-            if d.plan is not None or (d.done and not self._stays(uav, d.step, d.move_to)):
-                self._told[uav].append(ToldPlan(uav, d.step, d.plan or (d.move_to,)))
-
-    def _stays(self, uav: str, step: int, at: Point) -> bool:
-        """Whether ``uav``'s last plan already has it stay at ``at`` from ``step`` on."""
-        last = self._told[uav][-1]
-        return last.path[-1] == at and step - last.step >= len(last.path) - 1
+            path = d.plan if d.plan is not None else (d.move_to,) if d.done else None
+            if path is not None:
+                plan = ToldPlan(uav, d.step, path)
+                if not _same_course(self._told[uav][-1], plan):
+                    self._told[uav].append(plan)
 
     def deliver(self, observation: Observation, tellers: Collection[str]) -> Observation:
         """``observation`` with the plans its UAV hears now: those of ``tellers`` (the UAVs
@@ -72,6 +72,18 @@ class PlanBoard:
         if not heard:
             return observation
         return dataclasses.replace(observation, told=tuple(heard))
+
+
+def _same_course(before: ToldPlan, after: ToldPlan) -> bool:
+    """Whether ``before`` has its UAV where ``after`` has it at every step from ``after``'s
+    on (each plan staying at its end): a UAV waiting for a transfer replans the same stay
+    at every step, and its partners need not hear it again."""
+    end = max(before.step + len(before.path), after.step + len(after.path))
+    return all(_at(before, s) == _at(after, s) for s in range(after.step, end))
+
+
+def _at(plan: ToldPlan, step: int) -> Point:
+    return plan.path[min(step - plan.step, len(plan.path) - 1)]
 
 
 def yields_to(
