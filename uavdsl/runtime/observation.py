@@ -48,6 +48,10 @@ class ToldPlan:
     step: int
     path: tuple[Point, ...]
 
+    def at(self, step: int) -> Point:
+        """Where the plan has its UAV at ``step``: its start before it, its end after it."""
+        return self.path[min(max(step - self.step, 0), len(self.path) - 1)]
+
 
 @dataclass(frozen=True)
 class Observation:

@@ -366,9 +366,9 @@ class Reasoner:
         self._counter_model = False
         self._inconsistent: tuple[int, int] | None = None
         """(version, step) at which :meth:`plan_holds` found the history itself inconsistent."""
-        self._told: dict[str, dict[int, tuple[Point, ...]]] = {}
-        """The plans heard from each partner: the step each starts -> its path. Each holds
-        until the next one starts."""
+        self._told: dict[str, list[ToldPlan]] = {}
+        """The plans heard from each partner, in the order it made them (the order they are
+        heard in). Each holds until the next one starts."""
         self._literals: dict[int, tuple[ObservedLiteral, ...]] = {}
         self._tried: dict[int, Point] = {}
         self._witness: tuple[int, int, frozenset[clingo.Symbol]] | None = None
@@ -499,7 +499,7 @@ class Reasoner:
         """
         if not self.share_plans:
             raise ValueError(f"agent {self.uav} heard a plan, but plans are not shared")
-        self._told.setdefault(told.uav, {})[told.step] = told.path
+        self._told.setdefault(told.uav, []).append(told)
         self._version += 1
         where = clingo.Function("at", [name_term(told.uav), point_term(told.path[0])])
         fact = f":- not {clingo.Function('h', [where, _num(told.step)])}.\n"
@@ -585,15 +585,13 @@ class Reasoner:
         # from its step until the next one it told.
         for v, plans in self._told.items():
             name = name_term(v)
-            starts = sorted(plans)
-            for start, end in zip(starts, [*starts[1:], self.bound], strict=True):
-                path = plans[start]
-                want[clingo.Function("told_from", [name, _num(start)])] = True
-                for s in range(start, min(end, self.bound)):
+            ends = [p.step for p in plans[1:]] + [self.bound]
+            for plan, end in zip(plans, ends, strict=True):
+                want[clingo.Function("told_from", [name, _num(plan.step)])] = True
+                for s in range(plan.step, min(end, self.bound)):
                     want[clingo.Function("told", [name, _num(s)])] = True
-                    k = s - start
-                    if k + 1 < len(path) and path[k + 1] != path[k]:
-                        move = [name, point_term(path[k + 1]), _num(s)]
+                    if plan.at(s + 1) != plan.at(s):
+                        move = [name, point_term(plan.at(s + 1)), _num(s)]
                         want[clingo.Function("told_move", move)] = True
         for s in self._observed - self._ignored:
             if heed_now or s != now:
@@ -1022,7 +1020,7 @@ class Reasoner:
         for e, s in self._accepted:
             if e.match("aborted", 1) or e.match("unpredictable", 1):
                 v = symbol_name(e.arguments[0])
-                if s >= max(self._told.get(v, {0: ()})):
+                if v not in self._told or s >= self._told[v][-1].step:
                     stays.add(v)
         lines = [self._static, _fact("me", name_term(self.uav))]
         step = _num(now)
@@ -1034,13 +1032,10 @@ class Reasoner:
         for v, mission_path in self._mission_plan.items():
             if v == self.uav or v in stays:
                 continue
-            told = self._told.get(v, {0: mission_path})
-            start = max(told)
-            path = told[start]
-            for s in range(max(now, start), min(start + len(path) - 1, self.horizon)):
-                k = s - start
-                if path[k + 1] != path[k]:
-                    move = (name_term(v), point_term(path[k + 1]), _num(s - now))
+            plan = self._told[v][-1] if v in self._told else ToldPlan(v, 0, mission_path)
+            for s in range(max(now, plan.step), min(plan.step + len(plan.path) - 1, self.horizon)):
+                if plan.at(s + 1) != plan.at(s):
+                    move = (name_term(v), point_term(plan.at(s + 1)), _num(s - now))
                     lines.append(_fact("planned_move", *move))
         for a, b in sorted(self.blocked_pairs):
             lines.append(_fact("blocked", point_term(a), point_term(b)))

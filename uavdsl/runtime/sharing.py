@@ -79,11 +79,7 @@ def _same_course(before: ToldPlan, after: ToldPlan) -> bool:
     on (each plan staying at its end): a UAV waiting for a transfer replans the same stay
     at every step, and its partners need not hear it again."""
     end = max(before.step + len(before.path), after.step + len(after.path))
-    return all(_at(before, s) == _at(after, s) for s in range(after.step, end))
-
-
-def _at(plan: ToldPlan, step: int) -> Point:
-    return plan.path[min(step - plan.step, len(plan.path) - 1)]
+    return all(before.at(s) == after.at(s) for s in range(after.step, end))
 
 
 def yields_to(

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from typing import Any, Protocol
 
 from uavdsl.model import Mission, Point, squared_distance
+from uavdsl.runtime.observation import ToldPlan
 from uavdsl.runtime.report import SimulationReport
 
 __all__ = [
@@ -294,8 +295,8 @@ class _Planner:
     def __init__(self, mission: Mission, plan: Mapping[str, Sequence[Point]]) -> None:
         self.mission = mission
         self.plan = plan
-        self.told: dict[tuple[str, str], tuple[int, Sequence[Point]]] = {}
-        """(listener, teller) -> the step and path of the last plan it heard (plan sharing)."""
+        self.told: dict[tuple[str, str], ToldPlan] = {}
+        """(listener, teller) -> the last plan it heard (plan sharing)."""
         self.r2 = mission.radio_range**2
         self.fixed = (mission.base, *mission.relays)
 
@@ -312,9 +313,11 @@ class _Planner:
 
     def planned(self, me: str, uav: str, step: int) -> Point:
         """Where ``me`` expects ``uav`` at ``step``: on the plan it heard, or the mission plan."""
-        start, path = self.told.get((me, uav), (0, self.plan.get(uav) or ()))
-        path = path or (self.mission.position[uav],)
-        return path[min(max(step - start, 0), len(path) - 1)]
+        told = self.told.get((me, uav))
+        if told is not None:
+            return told.at(step)
+        path = self.plan.get(uav) or (self.mission.position[uav],)
+        return path[min(step, len(path) - 1)]
 
     def meets(self, me: str, p: Point, step: int, deviating: set[str]) -> str | None:
         for v in self.mission.uavs:
@@ -719,7 +722,8 @@ def story(
             if explanation is not None:
                 beliefs[u] = list(explanation)
             for h in a.get("heard", []):
-                planner.told[(u, h["uav"])] = (h["step"], made.get((h["uav"], h["step"]), ()))
+                path = made.get((h["uav"], h["step"])) or (mission.position[h["uav"]],)
+                planner.told[(u, h["uav"])] = ToldPlan(h["uav"], h["step"], tuple(path))
             if a.get("heard"):
                 lines.append(_heard_line(mission, u, step, a["heard"], made))
             if unexpected:
