@@ -22,6 +22,8 @@ from uavdsl.runtime.simulation import simulate
 from uavdsl.runtime.story import report_story, story
 
 MISSION_PLAN = {"u1": ((0, 0), (1, 0), (2, 0)), "u2": ((5, 5), (5, 4)), "u3": ((9, 9),)}
+ALONE: dict[str, set[str]] = {}
+"""No UAV in contact with any other as it makes its plan."""
 
 
 def _observation(uav: str, step: int, contact: set[str]) -> Observation:
@@ -30,7 +32,7 @@ def _observation(uav: str, step: int, contact: set[str]) -> Observation:
 
 def test_a_partner_in_contact_hears_a_new_plan_once_and_a_partner_out_of_contact_later():
     board = PlanBoard(MISSION_PLAN)
-    board.tell({"u1": Decision(3, (1, 1), replanned=True, plan=((1, 0), (1, 1)))})
+    board.tell({"u1": Decision(3, (1, 1), replanned=True, plan=((1, 0), (1, 1)))}, ALONE)
     active = {"u1", "u2", "u3"}
     heard = board.deliver(_observation("u2", 4, {"u1"}), active)
     assert heard.told == (ToldPlan("u1", 3, ((1, 0), (1, 1))),)
@@ -39,13 +41,27 @@ def test_a_partner_in_contact_hears_a_new_plan_once_and_a_partner_out_of_contact
     assert board.deliver(_observation("u3", 6, {"u1", "u2"}), active).told == heard.told
 
 
+def test_a_partner_in_contact_as_a_plan_is_made_hears_it_at_once_even_out_of_contact_after():
+    board = PlanBoard(MISSION_PLAN)
+    plan = ((1, 0), (1, 1))
+    active = {"u1", "u2", "u3"}
+    # u1 plans at step 3 in contact with u2 (through the base) and not with u3.
+    board.tell(
+        {"u1": Decision(3, (1, 1), replanned=True, plan=plan)}, {"u1": {"hb", "u2"}, "u2": {"u1"}}
+    )
+    assert board.deliver(_observation("u2", 4, set()), active).told == (ToldPlan("u1", 3, plan),)
+    assert board.deliver(_observation("u2", 5, {"u1"}), active).told == ()
+    assert board.deliver(_observation("u3", 4, set()), active).told == ()
+    assert board.deliver(_observation("u3", 5, {"u1"}), active).told == (ToldPlan("u1", 3, plan),)
+
+
 def test_a_partner_met_again_hears_every_plan_it_missed_in_the_order_made():
     board = PlanBoard(MISSION_PLAN)
     first, second = ((1, 0), (1, 1)), ((1, 2), (2, 2))
     active = {"u1", "u2", "u3"}
-    board.tell({"u1": Decision(3, (1, 1), replanned=True, plan=first)})
+    board.tell({"u1": Decision(3, (1, 1), replanned=True, plan=first)}, ALONE)
     assert board.deliver(_observation("u2", 4, {"u1"}), active).told == (ToldPlan("u1", 3, first),)
-    board.tell({"u1": Decision(5, (2, 2), replanned=True, plan=second)})
+    board.tell({"u1": Decision(5, (2, 2), replanned=True, plan=second)}, ALONE)
     assert board.deliver(_observation("u2", 6, {"u1"}), active).told == (ToldPlan("u1", 5, second),)
     assert board.deliver(_observation("u3", 6, {"u1"}), active).told == (
         ToldPlan("u1", 3, first),
@@ -56,13 +72,13 @@ def test_a_partner_met_again_hears_every_plan_it_missed_in_the_order_made():
 def test_nothing_is_told_before_a_new_plan_nor_by_a_uav_out_of_its_controllers_command():
     board = PlanBoard(MISSION_PLAN)
     assert board.deliver(_observation("u2", 1, {"u1"}), {"u1", "u2"}).told == ()
-    board.tell({"u1": Decision(3, (1, 1), replanned=True, plan=((1, 0), (1, 1)))})
+    board.tell({"u1": Decision(3, (1, 1), replanned=True, plan=((1, 0), (1, 1)))}, ALONE)
     assert board.deliver(_observation("u2", 4, {"u1"}), {"u2"}).told == ()  # u1 aborted
 
 
 def test_a_uav_done_tells_that_it_stays_unless_its_plan_already_ends_there():
     board = PlanBoard(MISSION_PLAN)
-    board.tell({"u1": Decision(2, (2, 0), done=True), "u2": Decision(2, (5, 5), done=True)})
+    board.tell({"u1": Decision(2, (2, 0), done=True), "u2": Decision(2, (5, 5), done=True)}, ALONE)
     told = board.deliver(_observation("u3", 3, {"u1", "u2"}), {"u1", "u2", "u3"}).told
     # u1 is where its mission plan ends, from its last step on; u2 stops short of it.
     assert told == (ToldPlan("u2", 2, ((5, 5),)),)
@@ -87,10 +103,10 @@ def test_a_new_plan_on_the_course_already_told_is_no_news():
     board = PlanBoard(MISSION_PLAN)
     active = {"u1", "u2", "u3"}
     # The mission plan's own course, then a stay where the last plan ends: nothing to tell.
-    board.tell({"u1": Decision(1, (2, 0), replanned=True, plan=((1, 0), (2, 0)))})
-    board.tell({"u1": Decision(4, (2, 0), replanned=True, plan=((2, 0),))})
+    board.tell({"u1": Decision(1, (2, 0), replanned=True, plan=((1, 0), (2, 0)))}, ALONE)
+    board.tell({"u1": Decision(4, (2, 0), replanned=True, plan=((2, 0),))}, ALONE)
     assert board.deliver(_observation("u2", 5, {"u1"}), active).told == ()
-    board.tell({"u1": Decision(5, (2, 1), replanned=True, plan=((2, 0), (2, 1)))})
+    board.tell({"u1": Decision(5, (2, 1), replanned=True, plan=((2, 0), (2, 1)))}, ALONE)
     assert board.deliver(_observation("u2", 6, {"u1"}), active).told == (
         ToldPlan("u1", 5, ((2, 0), (2, 1))),
     )

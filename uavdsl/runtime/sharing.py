@@ -3,9 +3,10 @@
 With plan sharing on, every agent tells each plan it adopts, and once its goal
 is achieved that it stays, to the partners it is in radio contact with (a plan
 on the course its last one already told is no news, and is not told),
-directly or through relays and other UAVs. A partner hears a plan at the first
-step after it was made at which the two are in contact, once per plan, and
-with it every earlier plan of that UAV it missed while out of contact, so that
+directly or through relays and other UAVs. A partner hears a plan once: with
+its next observation when the two are in contact as the plan is made, else at
+the first step after at which they are, and with it every earlier plan of
+that UAV it missed while out of contact, so that
 it knows the UAV's whole course since the mission plan. From then on it
 expects that UAV to follow the last plan instead of the mission plan, and
 believes it followed the earlier ones in turn
@@ -46,25 +47,41 @@ class PlanBoard:
         agent knows it)."""
         self._heard: dict[tuple[str, str], int] = {}
         """(listener, teller) -> how many of the teller's plans the listener knows."""
+        self._reached: dict[str, set[str]] = {}
+        """listener -> the tellers that told a plan while in contact with it, since its
+        last observation: it hears them with its next one, in contact or not."""
 
-    def tell(self, decisions: Mapping[str, Decision]) -> None:
+    def tell(
+        self, decisions: Mapping[str, Decision], in_contact: Mapping[str, Collection[str]]
+    ) -> None:
         """Take the plans adopted at this step, a new plan or a stay once done, unless
-        the UAV's last plan already has it fly that course (then there is no news)."""
+        the UAV's last plan already has it fly that course (then there is no news).
+
+        ``in_contact``: the radio nodes each UAV is in contact with at this step (its
+        observation's). The partners among them hear the plan at once: before they
+        move, with their next observation.
+        """
         for uav, d in decisions.items():
             path = d.plan if d.plan is not None else (d.move_to,) if d.done else None
             if path is not None:
                 plan = ToldPlan(uav, d.step, path)
                 if not _same_course(self._told[uav][-1], plan):
                     self._told[uav].append(plan)
+                    for listener in in_contact.get(uav, ()):
+                        if listener in self._told and listener != uav:
+                            self._reached.setdefault(listener, set()).add(uav)
 
     def deliver(self, observation: Observation, tellers: Collection[str]) -> Observation:
-        """``observation`` with the plans its UAV hears now: those of ``tellers`` (the UAVs
-        under their controller's command) in contact with it that it has not heard yet,
-        each teller's in the order they were made."""
+        """``observation`` with the plans its UAV hears now, each teller's in the order
+        they were made: those it has not heard yet of ``tellers`` (the UAVs under their
+        controller's command) in contact with it, and of the UAVs that told it one at
+        the step before, in contact then."""
         heard: list[ToldPlan] = []
-        for v in sorted(observation.in_contact):
-            if v not in tellers:  # a relay or the base, or a UAV that tells nothing
-                continue
+        reached = self._reached.pop(observation.uav, set())
+        # A relay or the base tells nothing, nor does a UAV out of its controller's
+        # command (a plan it told before it left it was heard at once, or is lost).
+        in_contact = {v for v in observation.in_contact if v in tellers}
+        for v in sorted(in_contact | reached):
             key = (observation.uav, v)
             plans = self._told[v]
             heard.extend(plans[self._heard.get(key, 1) :])

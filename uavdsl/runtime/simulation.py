@@ -267,7 +267,7 @@ def simulate(
             decisions: dict[str, Decision] = dict(zip(active, turns, strict=True))
             done.update(u for u, d in decisions.items() if d.done)
             if board is not None:
-                board.tell(decisions)
+                board.tell(decisions, {o.uav: o.in_contact for o in observations})
             steps.append(_record(state, world.recorder.received, decisions, done))
             work = sum(a.reasoner.work for a in agents.values() if isinstance(a, Agent))
             if world.recorder.done or state.step >= mission.horizon:
