@@ -15,7 +15,7 @@ import pytest
 from tests.runtime.conftest import bundled
 from uavdsl.runtime.agent import Agent, Decision, brief
 from uavdsl.runtime.observation import Observation
-from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET, Reasoner
 from uavdsl.runtime.report import trace_lines
 from uavdsl.runtime.simulation import simulate
 
@@ -126,3 +126,40 @@ def test_an_optimization_is_optimal_only_when_its_search_ran_to_the_end(budget, 
     assert call.status == status and call.stopped_by == stopped_by
     if stopped_by:
         assert call.conflicts >= budget
+
+
+def test_a_plan_whose_fewest_moves_take_too_long_is_made_in_two_calls_just_as_good(monkeypatch):
+    """Past ``MOVES_BUDGET``, compute_plan plans again in two calls (the objectives, then the
+    fewest moves among the plans with the same deliveries): no objective changes, the
+    tie-break is no budget hit, and the plan has no more moves than the one-call plan."""
+    mission, plan = bundled("relay_failure")
+    made: list[tuple[int, int, str]] = []
+    replan_instance = Reasoner._replan_instance
+
+    def recording(reasoner: Reasoner, now: int, model) -> str:
+        instance = replan_instance(reasoner, now, model)
+        if reasoner.uav == "u1":
+            made.append((now, reasoner.plan_bound, instance))
+        return instance
+
+    monkeypatch.setattr(Reasoner, "_replan_instance", recording)
+    simulate(mission, plan)
+    now, plan_bound, instance = made[0]  # u1's first new plan
+    reasoner = Agent(brief(mission, plan, "u1")).reasoner
+    reasoner.plan_bound = plan_bound
+    one, _ = reasoner._plan(instance, now, two_calls=False)
+    assert one.status == "optimum" and len(reasoner.calls) == 1
+    two, _ = reasoner._plan(instance, now, two_calls=True)
+    assert two.status == "optimum" and len(reasoner.calls) == 3
+    assert two.cost[:-1] == one.cost[:-1], "the same objectives"
+    assert two.cost[-1] >= one.cost[-1], "one call proves the fewest moves over every plan"
+    # A budget the one call cannot meet: compute_plan falls back, and says so in the call.
+    monkeypatch.setattr("uavdsl.runtime.reasoning.MOVES_BUDGET", 1)
+    reasoner.calls.clear()
+    stopped, _ = reasoner._plan(instance, now, two_calls=False)
+    assert stopped.status == "tie-break" and reasoner.calls[-1].stopped_by is None
+    report = simulate(mission, plan)
+    calls = [c for a in report.agents.values() for c in a.calls]
+    assert any(c.status == "tie-break" for c in calls)
+    assert report.success and report.reproducible
+    assert all(c.stopped_by is None for c in calls)

@@ -33,7 +33,7 @@ from __future__ import annotations
 import functools
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
 from typing import Literal
@@ -51,6 +51,7 @@ __all__ = [
     "AGENT_MODULE",
     "CONFLICT_BUDGET",
     "DATING_BUDGET",
+    "MOVES_BUDGET",
     "SAFETY_NET_SECONDS",
     "CallStats",
     "Hypothesis",
@@ -91,6 +92,19 @@ about several UAVs explained as unpredictable over long histories. Stopped by it
 the dates are the best found so far (still an explanation with the fewest events),
 and the story says so at that step."""
 
+MOVES_BUDGET = 2_000
+"""Conflicts allowed to compute_plan's one-call search for the plan with the fewest moves
+among every plan as good as the best (``Reasoner._plan``).
+
+The fewest moves are a tie-break that changes no objective, but proving them over
+every equally good plan can cost far more than the objectives: on the bench's
+144-location mission with 4 UAVs (seed 9), u1's plan when the relays fail needed
+83 576 conflicts for 13 moves, 5 574 of them for the objectives. Beyond this budget
+the plan is made in two calls, the second comparing only the plans with the same
+deliveries as the first's (2 267 conflicts, the same 13 moves). The bundled missions
+never reach it (at most 736 conflicts, ``python bench/bench_agents.py --budgets``), so
+their plans are the one-call ones."""
+
 SAFETY_NET_SECONDS = 30.0
 """The default wall-clock limit per call: only a safety net behind the conflict budget.
 
@@ -101,11 +115,21 @@ _OPT_STRATEGY = "usc,k"
 which measured several times faster than branch-and-bound on the paper mission."""
 
 Status = Literal[
-    "sat", "unsat", "optimum", "too-short", "budget", "budget-model", "timeout", "timeout-model"
+    "sat",
+    "unsat",
+    "optimum",
+    "too-short",
+    "tie-break",
+    "budget",
+    "budget-model",
+    "timeout",
+    "timeout-model",
 ]
 """How a call ended. ``too-short``: compute_plan's first program stopped at its first
 model, which leaves a picture undelivered within the steps ground (the plan is then
-looked for further ahead)."""
+looked for further ahead). ``tie-break``: ``MOVES_BUDGET`` stopped compute_plan's search
+for the fewest moves over every equally good plan (the plan is then made in two calls,
+see ``Reasoner._plan``)."""
 
 
 @dataclass(frozen=True)
@@ -226,6 +250,7 @@ def _steps(first: int, last: int) -> list[tuple[str, Sequence[clingo.Symbol]]]:
 
 
 _LOCATING = clingo.Function("locating")
+_FEWEST_MOVES = clingo.Function("fewest_moves")
 
 
 @functools.cache
@@ -644,17 +669,20 @@ class Reasoner:
         assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
         record: bool = True,
         stop_at: Callable[[Sequence[clingo.Symbol]], bool] | None = None,
+        tie_break: bool = False,
     ) -> _Result:
         """Solve ``ctl`` as it is, within the conflict budget and the safety net; record it.
 
         ``stop_at``: the search ends at the first model (its shown atoms) that it
         accepts, with status ``too-short``: that model is not proven optimal.
+        ``tie_break``: the budget is ``MOVES_BUDGET`` instead, and a search it stops
+        ends with status ``tie-break`` (compute_plan then plans in two calls).
         """
         config = ctl.configuration
         config.solve.opt_mode = "opt" if optimize else "ignore"  # type: ignore[union-attr]
         config.solver.opt_strategy = _OPT_STRATEGY  # type: ignore[union-attr]
         ctl.configuration.solve.models = 0 if optimize else 1  # type: ignore[union-attr]
-        budget = self.budget(function)
+        budget = min(self.conflicts, MOVES_BUDGET) if tie_break else self.budget(function)
         config.solve.solve_limit = f"{budget},umax"  # type: ignore[union-attr]
         found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
         stopped_early = False
@@ -684,6 +712,8 @@ class Reasoner:
             status: Status = "timeout-model" if found else "timeout"
         elif stopped_early:
             status = "too-short"
+        elif tie_break and (result.unknown or not result.exhausted):
+            status = "tie-break"
         elif result.unknown or (optimize and not result.exhausted):
             # An optimization that the budget stopped after a model is satisfiable,
             # not unknown: only an exhausted search proves that model optimal.
@@ -927,54 +957,16 @@ class Reasoner:
         stay where they are when they aborted or moved unpredictably since. When
         no plan reaches the goal within the steps ground so far, it grounds up to
         the lookahead and plans again; when none does by then, the plan delivers
-        as many pictures as it can.
+        as many pictures as it can. When the tie-break, the fewest moves, takes too
+        long to prove in the same call, the plan is made again in two (:meth:`_plan`).
         """
         located = self._solve("locate", now, self._externals(now, locating=True), optimize=False)
         if not located.has_model:
             return None
-        t0 = time.perf_counter()
-        ctl = clingo.Control([*_OPTIONS, f"--seed={self.seed}"])
-        ctl.add("base", [], self._replan_instance(now, located.symbols))
-        for module in self._replan_modules:
-            ctl.load(str(module))
-        first = self.plan_bound - now
-        ctl.ground([("base", []), ("check", [_num(0)]), *_steps(1, first)])
-        last = clingo.Function("last", [_num(first)])
-        ctl.assign_external(last, True)
-        self.work += (first + 1) * self._cell
-        reach = min(self.horizon, now + self.lookahead)
-        further = now + first < reach
-        # When the program can still be ground further, a first model that leaves a
-        # picture undelivered ends this call: core-guided optimization settles the
-        # highest priority (pictures at the base by the last step) before it reports
-        # a model, so no plan within these steps delivers them all, and proving the
-        # rest of that model's objectives would be mostly wasted (on 100 locations
-        # 2.8x fewer conflicts for the plans that look further; on 144, 13% more,
-        # where the cheap proof left lemmas the program ground further reused:
-        # docs/performance.md). Were a plan within these steps to deliver all, the
-        # program ground further would still hold it and prefer it: the plan is
-        # the same optimum either way.
-        r = self._run(
-            ctl,
-            "compute_plan",
-            now,
-            True,
-            t0,
-            time.perf_counter() - t0,
-            stop_at=self._short_of_goal if further else None,
-        )
-        steps = first
-        if further and not (r.has_model and _delivers_all(r.symbols, self.mission)):
-            # No plan reaches the goal within the steps ground so far: ground this
-            # program up to the lookahead and plan again. The history program is not
-            # extended with it: plan_holds grounds it as far as the plan adopted needs.
-            t0 = time.perf_counter()
-            steps = reach - now
-            ctl.ground(_steps(first + 1, steps))
-            ctl.assign_external(last, False)
-            ctl.assign_external(clingo.Function("last", [_num(steps)]), True)
-            self.work += (steps + 1) * self._cell
-            r = self._run(ctl, "compute_plan", now, True, t0, time.perf_counter() - t0)
+        instance = self._replan_instance(now, located.symbols)
+        r, steps = self._plan(instance, now, two_calls=False)
+        if r.status == "tie-break":
+            r, steps = self._plan(instance, now, two_calls=True)
         if not r.has_model:
             return None
         at: dict[int, Point] = {}
@@ -1004,6 +996,92 @@ class Reasoner:
             reaches_goal=len(received) == len(self.mission.targets),
             optimal=r.status == "optimum",
         )
+
+    def _plan(self, instance: str, now: int, two_calls: bool) -> tuple[_Result, int]:
+        """The best plan of replan.lp on ``instance``, and the steps ahead it covers.
+
+        The plan's objectives are the mission's, then the fewest moves of the agent's
+        own. With ``two_calls`` off, one call proves them all, within ``MOVES_BUDGET``
+        (status ``tie-break`` when the fewest moves were not proven within it, not a
+        budget hit: compute_plan then plans again with ``two_calls``). With it on
+        (replan.lp's ``two_calls``), the objectives alone, then the fewest moves
+        among the plans that deliver each picture at the same steps as the one found
+        (:meth:`_same_deliveries`): the full conflict budget for each call.
+        """
+        t0 = time.perf_counter()
+        ctl = clingo.Control([*_OPTIONS, f"--seed={self.seed}"])
+        ctl.add("base", [], instance + ("two_calls.\n" if two_calls else ""))
+        for module in self._replan_modules:
+            ctl.load(str(module))
+        first = self.plan_bound - now
+        ctl.ground([("base", []), ("check", [_num(0)]), *_steps(1, first)])
+        last = clingo.Function("last", [_num(first)])
+        ctl.assign_external(last, True)
+        self.work += (first + 1) * self._cell
+        reach = min(self.horizon, now + self.lookahead)
+        further = now + first < reach
+        # When the program can still be ground further, a first model that leaves a
+        # picture undelivered ends this call: core-guided optimization settles the
+        # highest priority (pictures at the base by the last step) before it reports
+        # a model, so no plan within these steps delivers them all, and proving the
+        # rest of that model's objectives would be mostly wasted (on 100 locations
+        # 2.8x fewer conflicts for the plans that look further; on 144, 13% more,
+        # where the cheap proof left lemmas the program ground further reused:
+        # docs/performance.md). Were a plan within these steps to deliver all, the
+        # program ground further would still hold it and prefer it: the plan is
+        # the same optimum either way.
+        stop_at = self._short_of_goal if further else None
+        r = self._optimize(ctl, now, t0, time.perf_counter() - t0, two_calls, stop_at)
+        steps = first
+        if r.status == "tie-break":
+            return r, steps
+        if further and not (r.has_model and _delivers_all(r.symbols, self.mission)):
+            # No plan reaches the goal within the steps ground so far: ground this
+            # program up to the lookahead and plan again. The history program is not
+            # extended with it: plan_holds grounds it as far as the plan adopted needs.
+            t0 = time.perf_counter()
+            steps = reach - now
+            ctl.ground(_steps(first + 1, steps))
+            ctl.assign_external(last, False)
+            ctl.assign_external(clingo.Function("last", [_num(steps)]), True)
+            self.work += (steps + 1) * self._cell
+            r = self._optimize(ctl, now, t0, time.perf_counter() - t0, two_calls)
+        return r, steps
+
+    def _optimize(
+        self,
+        ctl: clingo.Control,
+        now: int,
+        t0: float,
+        ground: float,
+        two_calls: bool,
+        stop_at: Callable[[Sequence[clingo.Symbol]], bool] | None = None,
+    ) -> _Result:
+        """One solve of :meth:`_plan`: one call, or with ``two_calls`` two."""
+        if not two_calls:
+            return self._run(
+                ctl, "compute_plan", now, True, t0, ground, stop_at=stop_at, tie_break=True
+            )
+        best = self._run(ctl, "compute_plan", now, True, t0, ground, stop_at=stop_at)
+        return self._same_deliveries(ctl, now, best) if best.status == "optimum" else best
+
+    def _same_deliveries(self, ctl: clingo.Control, now: int, best: _Result) -> _Result:
+        """The fewest moves among the plans that deliver every picture at the steps
+        ``best`` does (each of its ``received(T,S)`` assumed), or ``best`` when the budget
+        stops the search before such a plan is as good as it.
+
+        Every such plan is as good as ``best`` in the mission's objectives, so the one
+        returned keeps ``best``'s status.
+        """
+        ctl.assign_external(_FEWEST_MOVES, True)
+        deliveries = [(sym, True) for sym in best.symbols if sym.match("received", 2)]
+        r = self._run(
+            ctl, "compute_plan", now, True, time.perf_counter(), 0.0, assumptions=deliveries
+        )
+        ctl.assign_external(_FEWEST_MOVES, False)
+        if r.status != "optimum" and r.cost[:-1] != best.cost[:-1]:
+            return best
+        return replace(r, status=best.status)
 
     def _short_of_goal(self, symbols: Sequence[clingo.Symbol]) -> bool:
         """compute_plan's ``stop_at``: a model of replan.lp that leaves a picture out."""

@@ -43,6 +43,20 @@
 #show.
 #show received/2.
 
+% The tie-break, the fewest moves of the agent (priority 1 below): proved in
+% the same call as the mission's objectives, unless that proof is too long
+% (reasoning.py's MOVES_BUDGET). Then reasoning.py grounds this program again
+% with the fact two_calls and solves it twice: first the objectives alone,
+% then, with fewest_moves on and every received(T,S) of the plan found
+% assumed, the fewest moves among the plans that deliver each picture at the
+% same step. Every such plan is as good as the first, so the plan is still
+% optimal, and with the deliveries fixed few plans remain to compare: on the
+% bench's 144 locations, 5 574 + 2 267 conflicts for a plan of 13 moves that
+% one call proved in 83 576 (docs/performance.md). Without two_calls the
+% program is ground exactly as it was before the tie-break had two calls.
+#defined two_calls/0.
+#external fewest_moves : two_calls.
+
 % The state now: h(F,0) for every fluent F the agent believes holds now.
 h(F,0) :- believed(F).
 
@@ -98,10 +112,12 @@ withheld(B,T,t) :- lossy_network, t > 0, base(B), me(U), h(has(U,T),t),
 % 3/2: the mission's objectives, length and staleness (objective/2 gives the
 %    order; pictures.lp's unfinished/pending count them step by step, and the
 %    steps before now, the same in every plan, are left out);
-% 1: among equally good plans, the one with the fewest moves of the agent's own.
+% 1: among equally good plans, the one with the fewest moves of the agent's own
+%    (with two_calls, only in the second call, with fewest_moves on; see base).
 #external last(t).
 undelivered(T,t) :- last(t), target(T), not delivered(T,t).
 #minimize{ 1@4,T,t : undelivered(T,t) }.
 #minimize{ 1@P+1,t : unfinished(t), objective(length,P) }.
 #minimize{ 1@P+1,T,t : pending(T,t), objective(staleness,P) }.
-#minimize{ 1@1,M,t : me(U), o(move(U,M),t-1) }.
+#minimize{ 1@1,M,t : me(U), o(move(U,M),t-1), not two_calls }.
+#minimize{ 1@1,M,t : me(U), o(move(U,M),t-1), two_calls, fewest_moves }.
