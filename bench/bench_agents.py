@@ -30,9 +30,11 @@ and with 4 UAVs (``GRID``): which sizes simulate in under 10 s, and how much of
 the cost comes with the fourth UAV rather than with the map. Each size runs
 twice, the agents' plans not shared and shared (``share plans``), one after the
 other, and the ratio of their CPU times is printed (``--sharing`` runs one).
+``--seeds 7,8,9`` generates each size with every seed given (the family, not one
+mission of it) and closes with the runs under 10 s per size; ``--sizes`` picks sizes.
 
-    python bench/bench_agents.py [--quick] [--budgets] [--functions N] [--uavs [--sharing S]]
-                                 [--jobs N]
+    python bench/bench_agents.py [--quick] [--budgets] [--functions N] [--jobs N]
+                                 [--uavs [--sharing S] [--seeds 7,8,...] [--sizes L,...]]
 
 ``--quick`` runs only the first scale instance. ``--jobs`` is how many agents
 reason at the same time (default: one per core); the first scale instance also
@@ -50,7 +52,9 @@ import statistics
 import sys
 import time
 from collections import defaultdict
+from collections.abc import Collection, Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
@@ -278,16 +282,32 @@ def _heard(
     return bool(made) and any({uav, partner} <= g for g in groups.get(made[-1], []))
 
 
-def uav_grid(jobs: int | None, sharing: tuple[bool, ...]) -> None:
-    """The goal's map: every size of ``GRID`` on ``jobs`` threads (None: one per core),
-    with the agents' plans shared or not (``sharing``), one after the other per size."""
+def uav_grid(
+    jobs: int | None,
+    sharing: tuple[bool, ...],
+    seeds: Sequence[int] = (GRID[0].seed,),
+    sizes: Collection[str] | None = None,
+) -> None:
+    """The goal's map: every size of ``GRID`` (or those labelled in ``sizes``), generated
+    with each of ``seeds``, on ``jobs`` threads (None: one per core), with the agents'
+    plans shared or not (``sharing``), one after the other per mission.
+
+    One seed measures one mission per size, and a run's course turns on every plan
+    (a different plan, as good, meets different surprises): several seeds measure
+    the family, and the closing table counts, per size, the runs under 10 s."""
     rows = []
     print(
-        "mission | plans shared | wall s | CPU s | calls | budget hits | explanations"
+        "mission | seed | plans shared | wall s | CPU s | calls | budget hits | explanations"
         " | naming a partner anew | of which announceable | new plans | length | under 10 s"
         " | CPU vs not shared"
     )
-    for spec in GRID:
+    specs = [
+        dataclasses.replace(spec, seed=seed)
+        for spec in GRID
+        if sizes is None or spec.label in sizes
+        for seed in seeds
+    ]
+    for spec in specs:
         mission, plan = scale_mission(spec)
         alone: float | None = None
         for shared in sharing:
@@ -298,6 +318,7 @@ def uav_grid(jobs: int | None, sharing: tuple[bool, ...]) -> None:
             anew, spared = announceable(report)
             row = {
                 "mission": spec.label,
+                "seed": spec.seed,
                 "locations": len(mission.locations),
                 "uavs": len(mission.uavs),
                 "share_plans": shared,
@@ -317,14 +338,35 @@ def uav_grid(jobs: int | None, sharing: tuple[bool, ...]) -> None:
             alone = cpu if not shared else alone
             ratio = f"{cpu / alone:.2f}" if shared and alone else "-"
             print(
-                f"{row['mission']} | {'yes' if shared else 'no'} | {wall:.1f} | {cpu:.1f} | "
+                f"{row['mission']} | {spec.seed} | {'yes' if shared else 'no'} | {wall:.1f} | "
+                f"{cpu:.1f} | "
                 f"{row['calls']} | {row['budget_hits']} | {row['explanations']} | {anew} | "
                 f"{spared} | {row['replans']} | {row['length']} | {wall < 10} | {ratio}",
                 flush=True,
             )
+    if len(seeds) > 1:
+        _family_table(rows)
     out = ROOT / "bench" / "results" / "agent-uavs.json"
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps({"jobs": jobs, "runs": rows}, indent=2) + "\n")
+    doc = {"jobs": jobs, "seeds": list(seeds), "runs": rows}
+    out.write_text(json.dumps(doc, indent=2) + "\n")
+
+
+def _family_table(rows: Sequence[Mapping[str, Any]]) -> None:
+    """Per size and sharing, over the seeds: runs under 10 s, median and largest wall time,
+    budget hits."""
+    print("\nmission | plans shared | runs under 10 s | median wall s | max wall s | budget hits")
+    groups: dict[tuple[str, bool], list[Mapping[str, Any]]] = defaultdict(list)
+    for row in rows:
+        groups[(row["mission"], row["share_plans"])].append(row)
+    for (label, shared), runs in groups.items():
+        walls = [float(r["wall_s"]) for r in runs]
+        under = sum(w < 10 for w in walls)
+        hits = sum(int(r["budget_hits"]) for r in runs)
+        print(
+            f"{label} | {'yes' if shared else 'no'} | {under} of {len(runs)} | "
+            f"{statistics.median(walls):.1f} | {max(walls):.1f} | {hits}"
+        )
 
 
 def main() -> None:
@@ -349,9 +391,22 @@ def main() -> None:
         default="both",
         help="with --uavs: the agents' plans not shared, shared, or both (default)",
     )
+    parser.add_argument(
+        "--seeds",
+        default=str(GRID[0].seed),
+        help="with --uavs: the generated missions' seeds, comma-separated (default: 7)",
+    )
+    parser.add_argument(
+        "--sizes",
+        default=None,
+        help="with --uavs: only these missions, comma-separated labels (e.g. 4u/8t/81l)",
+    )
     args = parser.parse_args()
     if args.uavs:
-        uav_grid(args.jobs, {"off": (False,), "on": (True,), "both": (False, True)}[args.sharing])
+        sharing = {"off": (False,), "on": (True,), "both": (False, True)}[args.sharing]
+        seeds = [int(s) for s in args.seeds.split(",")]
+        sizes = None if args.sizes is None else set(args.sizes.split(","))
+        uav_grid(args.jobs, sharing, seeds, sizes)
         return
     if args.budgets:
         budgets()
