@@ -98,10 +98,11 @@ among every plan as good as the best (``Reasoner._plan``).
 
 The fewest moves are a tie-break that changes no objective, but proving them over
 every equally good plan can cost far more than the objectives: on the bench's
-144-location mission with 4 UAVs (seed 9), u1's plan when the relays fail needed
-83 576 conflicts for 13 moves, 5 574 of them for the objectives. Beyond this budget
-the plan is made in two calls, the second comparing only the plans with the same
-deliveries as the first's (2 267 conflicts, the same 13 moves). The bundled missions
+144-location mission with 4 UAVs (seed 9), u1's plan when the relays fail had not
+proven its fewest moves after 60 000 conflicts, where the objectives alone need
+5 574. Beyond this budget the plan is made in two calls, the second comparing only
+the plans with the same deliveries as the first's (2 267 conflicts for 13 moves,
+the fewest of all: docs/performance.md). The bundled missions
 never reach it (at most 736 conflicts, ``python bench/bench_agents.py --budgets``), so
 their plans are the one-call ones."""
 

@@ -51,9 +51,10 @@
 % assumed, the fewest moves among the plans that deliver each picture at the
 % same step. Every such plan is as good as the first, so the plan is still
 % optimal, and with the deliveries fixed few plans remain to compare: on the
-% bench's 144 locations, 5 574 + 2 267 conflicts for a plan of 13 moves that
-% one call proved in 83 576 (docs/performance.md). Without two_calls the
-% program is ground exactly as it was before the tie-break had two calls.
+% bench's 144 locations, 5 574 + 2 267 conflicts for a plan of 13 moves, the
+% fewest of all, which one call had not proven after 60 000
+% (docs/performance.md). Without two_calls the program is ground exactly as
+% it was before the tie-break had two calls.
 #defined two_calls/0.
 #external fewest_moves : two_calls.
 
