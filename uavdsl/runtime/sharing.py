@@ -5,15 +5,14 @@ is achieved that it stays, to the partners it is in radio contact with (a plan
 on the course its last one already told is no news, and is not told),
 directly or through relays and other UAVs. A partner hears a plan once: with
 its next observation when the two are in contact as the plan is made, else at
-the first step after at which they are, and with it every earlier plan of
-that UAV it missed while out of contact, so that
-it knows the UAV's whole course since the mission plan. From then on it
-expects that UAV to follow the last plan instead of the mission plan, and
-believes it followed the earlier ones in turn
-(:meth:`uavdsl.runtime.reasoning.Reasoner.hear`). Plans travel with the radio
-beacons, so what is heard depends on contact alone, never on the network's
-losses or its bandwidth; a UAV no longer under its controller's command
-(aborted, lost, diverted) tells nothing.
+the first later step at which they are, and with it every earlier plan of that
+UAV it missed while out of contact, so that it knows the UAV's whole course
+since the mission plan. From then on it expects that UAV to follow the last
+plan instead of the mission plan, and believes it followed the earlier ones in
+turn (:meth:`uavdsl.runtime.reasoning.Reasoner.hear`). Plans travel with the
+radio beacons, so what is heard depends on contact alone, never on the
+network's losses or its bandwidth; a UAV no longer under its controller's
+command (aborted, lost, diverted) tells nothing.
 
 The simulator keeps the :class:`PlanBoard` (it is not part of any agent): it
 is where the told plans wait for their listeners. It hands them over as part
