@@ -65,7 +65,7 @@ from bench_planner import Instance, generated_mission  # noqa: E402
 from uavdsl.checks.api import load_checked  # noqa: E402
 from uavdsl.model import Event, Mission  # noqa: E402
 from uavdsl.plan import Plan  # noqa: E402
-from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET  # noqa: E402
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET, MOVES_BUDGET  # noqa: E402
 from uavdsl.runtime.report import SimulationReport  # noqa: E402
 from uavdsl.runtime.simulation import available_cores, simulate  # noqa: E402
 from uavdsl.solve.greedy import greedy_plan  # noqa: E402
@@ -183,7 +183,10 @@ def budgets() -> None:
             for c in agent.calls:
                 if c.conflicts >= worst[c.function][0]:
                     worst[c.function] = (c.conflicts, path.stem)
-    print(f"conflict budget per call: {CONFLICT_BUDGET} (the dating: {DATING_BUDGET})")
+    print(
+        f"conflict budget per call: {CONFLICT_BUDGET} (the dating: {DATING_BUDGET}; "
+        f"compute_plan's fewest moves in one call: {MOVES_BUDGET})"
+    )
     print("function | max conflicts | mission")
     for function, (n, where) in sorted(worst.items()):
         print(f"{function} | {n} | {where}")
@@ -192,6 +195,7 @@ def budgets() -> None:
     doc = {
         "budget": CONFLICT_BUDGET,
         "dating_budget": DATING_BUDGET,
+        "moves_budget": MOVES_BUDGET,
         "max_conflicts": {f: w[0] for f, w in sorted(worst.items())},
     }
     out.write_text(json.dumps(doc, indent=2) + "\n")
