@@ -163,3 +163,4 @@ def test_a_plan_whose_fewest_moves_take_too_long_is_made_in_two_calls_just_as_go
     assert any(c.status == "tie-break" for c in calls)
     assert report.success and report.reproducible
     assert all(c.stopped_by is None for c in calls)
+    assert _bytes(simulate(mission, plan)) == _bytes(report), "the fallback is deterministic"
