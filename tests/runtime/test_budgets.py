@@ -15,7 +15,7 @@ import pytest
 from tests.runtime.conftest import bundled
 from uavdsl.runtime.agent import Agent, Decision, brief
 from uavdsl.runtime.observation import Observation
-from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET, Reasoner
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET, Reasoner, _Result
 from uavdsl.runtime.report import trace_lines
 from uavdsl.runtime.simulation import simulate
 
@@ -128,11 +128,9 @@ def test_an_optimization_is_optimal_only_when_its_search_ran_to_the_end(budget, 
         assert call.conflicts >= budget
 
 
-def test_a_plan_whose_fewest_moves_take_too_long_is_made_in_two_calls_just_as_good(monkeypatch):
-    """Past ``MOVES_BUDGET``, compute_plan plans again in two calls (the objectives, then the
-    fewest moves among the plans with the same deliveries): no objective changes, the
-    tie-break is no budget hit, and the plan has no more moves than the one-call plan."""
-    mission, plan = bundled("relay_failure")
+def _first_new_plan(monkeypatch, mission, plan) -> tuple[Reasoner, int, str]:
+    """A fresh reasoner of u1, the step of u1's first new plan in a simulation of
+    ``mission``, and that plan's replan.lp instance."""
     made: list[tuple[int, int, str]] = []
     replan_instance = Reasoner._replan_instance
 
@@ -144,9 +142,19 @@ def test_a_plan_whose_fewest_moves_take_too_long_is_made_in_two_calls_just_as_go
 
     monkeypatch.setattr(Reasoner, "_replan_instance", recording)
     simulate(mission, plan)
-    now, plan_bound, instance = made[0]  # u1's first new plan
+    monkeypatch.undo()
+    now, plan_bound, instance = made[0]
     reasoner = Agent(brief(mission, plan, "u1")).reasoner
     reasoner.plan_bound = plan_bound
+    return reasoner, now, instance
+
+
+def test_a_plan_whose_fewest_moves_take_too_long_is_made_in_two_calls_just_as_good(monkeypatch):
+    """Past ``MOVES_BUDGET``, compute_plan plans again in two calls (the objectives, then the
+    fewest moves among the plans with the same deliveries): no objective changes, the
+    tie-break is no budget hit, and the plan has no more moves than the one-call plan."""
+    mission, plan = bundled("relay_failure")
+    reasoner, now, instance = _first_new_plan(monkeypatch, mission, plan)
     one, _ = reasoner._plan(instance, now, two_calls=False)
     assert one.status == "optimum" and len(reasoner.calls) == 1
     two, _ = reasoner._plan(instance, now, two_calls=True)
@@ -164,3 +172,29 @@ def test_a_plan_whose_fewest_moves_take_too_long_is_made_in_two_calls_just_as_go
     assert report.success and report.reproducible
     assert all(c.stopped_by is None for c in calls)
     assert _bytes(simulate(mission, plan)) == _bytes(report), "the fallback is deterministic"
+
+
+def test_a_plan_looked_for_further_that_the_budget_stops_empty_leaves_the_first_plan(monkeypatch):
+    """When no plan within the steps ground first reaches the goal and the search further
+    ahead stops at its budget before any plan, the first program's plan is used (status
+    ``too-short``: not optimal) rather than none, which would send the UAV on its
+    lost-link behaviour."""
+    mission, plan = bundled("relay_failure")
+    reasoner, now, instance = _first_new_plan(monkeypatch, mission, plan)
+    reasoner.plan_bound = now + 1  # one step ahead: too short to deliver every picture
+    optimize = Reasoner._optimize
+    stages: list[str] = []
+
+    def stopped_further_ahead(self, ctl, now, t0, ground, two_calls, stop_at=None):
+        if stop_at is not None:  # the steps ground first
+            result = optimize(self, ctl, now, t0, ground, two_calls, stop_at)
+            stages.append(result.status)
+            return result
+        stages.append("budget")
+        return _Result("budget", (), ())
+
+    monkeypatch.setattr(Reasoner, "_optimize", stopped_further_ahead)
+    r, steps = reasoner._plan(instance, now, two_calls=False)
+    assert stages == ["too-short", "budget"]
+    assert r.status == "too-short" and r.has_model and steps == 1
+    assert reasoner.calls[-1].status == "too-short", "the first program's call, recorded"

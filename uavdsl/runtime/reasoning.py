@@ -1041,12 +1041,17 @@ class Reasoner:
             # program up to the lookahead and plan again. The history program is not
             # extended with it: plan_holds grounds it as far as the plan adopted needs.
             t0 = time.perf_counter()
-            steps = reach - now
-            ctl.ground(_steps(first + 1, steps))
+            ctl.ground(_steps(first + 1, reach - now))
             ctl.assign_external(last, False)
-            ctl.assign_external(clingo.Function("last", [_num(steps)]), True)
-            self.work += (steps + 1) * self._cell
-            r = self._optimize(ctl, now, t0, time.perf_counter() - t0, two_calls)
+            ctl.assign_external(clingo.Function("last", [_num(reach - now)]), True)
+            self.work += (reach - now + 1) * self._cell
+            further_ahead = self._optimize(ctl, now, t0, time.perf_counter() - t0, two_calls)
+            # When the budget stops that search before any plan, the plan found within
+            # the steps ground first is still a plan (not proven optimal): better than
+            # none, which would send the UAV on its lost-link behaviour.
+            empty = not further_ahead.has_model and further_ahead.status != "tie-break"
+            if not (empty and r.has_model):
+                r, steps = further_ahead, reach - now
         return r, steps
 
     def _optimize(
