@@ -102,9 +102,9 @@ every equally good plan can cost far more than the objectives: on the bench's
 proven its fewest moves after 60 000 conflicts, where the objectives alone need
 5 574. Beyond this budget the plan is made in two calls, the second comparing only
 the plans with the same deliveries as the first's (2 267 conflicts for 13 moves,
-the fewest of all: docs/performance.md). The bundled missions
-never reach it (at most 736 conflicts, ``python bench/bench_agents.py --budgets``), so
-their plans are the one-call ones."""
+the fewest of all: docs/performance.md). The bundled missions never reach it (at
+most 736 conflicts, ``python bench/bench_agents.py --budgets``), so their plans are
+the one-call ones."""
 
 SAFETY_NET_SECONDS = 30.0
 """The default wall-clock limit per call: only a safety net behind the conflict budget.
