@@ -67,7 +67,7 @@ class PlanBoard:
                 if not _same_course(self._told[uav][-1], plan):
                     self._told[uav].append(plan)
                     for listener in in_contact.get(uav, ()):
-                        if listener in self._told and listener != uav:
+                        if listener in self._told:  # a UAV: relays and the base listen to none
                             self._reached.setdefault(listener, set()).add(uav)
 
     def deliver(self, observation: Observation, tellers: Collection[str]) -> Observation:
