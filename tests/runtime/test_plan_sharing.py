@@ -9,14 +9,18 @@ from __future__ import annotations
 
 import json
 
+import clingo
 import pytest
 
 from tests.runtime.conftest import bundled
+from uavdsl.checks.lint import earliest_arrival
+from uavdsl.compile.terms import name_term, point_term
 from uavdsl.render.trace import parse_trace
 from uavdsl.runtime.agent import Decision
 from uavdsl.runtime.observation import Observation, ToldPlan
 from uavdsl.runtime.reasoning import Reasoner
 from uavdsl.runtime.report import SimulationReport, trace_lines
+from uavdsl.runtime.routes import shortest_path
 from uavdsl.runtime.sharing import PlanBoard, yields_to
 from uavdsl.runtime.simulation import simulate
 from uavdsl.runtime.story import report_story, story
@@ -117,6 +121,28 @@ def test_an_agent_whose_partners_do_not_share_refuses_a_told_plan():
     reasoner = Reasoner(mission, "u1", plan.paths)
     with pytest.raises(ValueError, match="plans are not shared"):
         reasoner.hear(ToldPlan("u2", 0, (mission.position["u2"],)))
+
+
+def test_an_agent_expects_a_partner_where_its_told_plan_says_even_at_full_speed_from_step_0():
+    # A told move is ground only to a neighbour of where the partner may be
+    # (agent.lp): a plan that flies from the start to the farthest location without
+    # a stop is at the edge of that domain at every step, and every move must count.
+    mission, plan = bundled("relay_failure")
+    start = mission.position["u2"]
+    farthest = max(earliest_arrival(mission, [start]).items(), key=lambda kv: (kv[1], kv[0]))[0]
+    path = shortest_path(mission.neighbours, start, farthest.__eq__)
+    assert path is not None and len(path) > 10
+    reasoner = Reasoner(mission, "u1", plan.paths, share_plans=True)
+    reasoner.hear(ToldPlan("u2", 0, path))
+    model = reasoner._solve("unexpected", 0, reasoner._externals(0, ahead=True), optimize=False)
+    assert model.has_model
+    expected = {
+        clingo.Function(
+            "h", [clingo.Function("at", [name_term("u2"), point_term(p)]), clingo.Number(s)]
+        )
+        for s, p in enumerate(path)
+    }
+    assert expected <= set(model.symbols)
 
 
 @pytest.fixture(scope="module")

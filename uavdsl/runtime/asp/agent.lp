@@ -114,9 +114,17 @@ wild(V,t-1) :- wild(V,t-2), other(V), not told_from(V,t-1).
 % (reasoning.py adds it as a part of its own, like an observation).
 % Without sharing (no sharing fact) none of these is ground: the agent expects
 % the others to follow the mission plan, and its program holds nothing more.
+% A told move is one to a neighbour of where V may be (move_ok), as every move
+% of a plan is: V's possible locations already grow by a neighbour a step
+% (V may turn unpredictable at any step), so each move a partner can tell is
+% ground. Declared for every location instead, the told moves made every
+% location possible for every partner from step 1: on the bench's 144
+% locations with 4 UAVs, each agent's history had 23% more solver variables
+% and took 23% longer to ground and 28% longer to prepare for its first solve
+% (docs/performance.md).
 #external told(V,t-1) : other(V), sharing.
 #external told_from(V,t-1) : other(V), sharing.
-#external told_move(V,M,t-1) : other(V), location(M), sharing.
+#external told_move(V,M,t-1) : other(V), move_ok(V,M,t-1), sharing.
 
 o(move(V,M),t-1) :- mission_move(V,M,t-1), not told(V,t-1), not halted(V,t-1), not wild(V,t-1).
 o(move(V,M),t-1) :- told_move(V,M,t-1), told(V,t-1), not halted(V,t-1), not wild(V,t-1).
