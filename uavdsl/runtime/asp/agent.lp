@@ -129,6 +129,11 @@ wild(V,t-1) :- wild(V,t-2), other(V), not told_from(V,t-1).
 o(move(V,M),t-1) :- mission_move(V,M,t-1), not told(V,t-1), not halted(V,t-1), not wild(V,t-1).
 o(move(V,M),t-1) :- told_move(V,M,t-1), told(V,t-1), not halted(V,t-1), not wild(V,t-1).
 % A UAV that moves unpredictably makes at most one move per step, anywhere.
+% Ground at every step (a UAV may turn unpredictable at any step before now),
+% this choice makes every location possible for every other UAV within a few
+% steps, and with it the network and picture rules of each location: without
+% sharing, 44% of the solver variables and 48% of the rules of an agent's
+% history on the bench's 144 locations with 4 UAVs (docs/performance.md).
 { o(move(V,M),t-1) : move_ok(V,M,t-1) } 1 :- wild(V,t-1).
 wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 
