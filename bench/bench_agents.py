@@ -35,12 +35,19 @@ mission of it) and closes with the runs under 10 s per size; ``--sizes`` picks s
 
     python bench/bench_agents.py [--quick] [--budgets] [--functions N] [--jobs N]
                                  [--uavs [--sharing S] [--seeds 7,8,...] [--sizes L,...]]
+                                 [--histories [--seeds 7,8,...] [--sizes L,...]]
+
+``--histories`` instead builds, for every size of ``GRID`` (``--seeds``, ``--sizes``
+as for ``--uavs``), the first UAV's history program as the simulation does at step
+0, plans shared and not: its solver variables and rules, the seconds to ground it
+and to prepare and run its first solve. Those are what every call on it pays for.
 
 ``--quick`` runs only the first scale instance. ``--jobs`` is how many agents
 reason at the same time (default: one per core); the first scale instance also
 runs with one, and the ratio of the two wall times is printed. Writes
 bench/results/agents.json (or bench/results/agent-budgets.json,
-bench/results/agent-functions-N.json, bench/results/agent-uavs.json).
+bench/results/agent-functions-N.json, bench/results/agent-uavs.json,
+bench/results/agent-histories.json).
 """
 
 from __future__ import annotations
@@ -65,6 +72,7 @@ from bench_planner import Instance, generated_mission  # noqa: E402
 from uavdsl.checks.api import load_checked  # noqa: E402
 from uavdsl.model import Event, Mission  # noqa: E402
 from uavdsl.plan import Plan  # noqa: E402
+from uavdsl.runtime.agent import Agent, brief  # noqa: E402
 from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET, MOVES_BUDGET  # noqa: E402
 from uavdsl.runtime.report import SimulationReport  # noqa: E402
 from uavdsl.runtime.simulation import available_cores, simulate  # noqa: E402
@@ -356,6 +364,46 @@ def uav_grid(
     out.write_text(json.dumps(doc, indent=2) + "\n")
 
 
+def histories(seeds: Sequence[int], sizes: Collection[str] | None) -> None:
+    """The first UAV's history program for every size of ``GRID`` (or those in ``sizes``),
+    generated with each of ``seeds``, plans shared and not, as the simulation's agent
+    builds it before step 0 (ground as far as the mission plan needs): its size, the
+    seconds to ground it, and those of its first solve (clasp prepares the whole program
+    there)."""
+    rows = []
+    print("mission | seed | plans shared | solver variables | rules | ground s | first solve s")
+    for spec in GRID:
+        if sizes is not None and spec.label not in sizes:
+            continue
+        for seed in seeds:
+            mission, plan = scale_mission(dataclasses.replace(spec, seed=seed))
+            briefing = brief(mission, plan, mission.uavs[0])
+            for shared in (False, True):
+                reasoner = Agent(briefing, share_plans=shared).reasoner
+                t0 = time.perf_counter()
+                reasoner.consistent(0)
+                first = time.perf_counter() - t0
+                variables, rules = reasoner.history_size()
+                row = {
+                    "mission": spec.label,
+                    "seed": seed,
+                    "share_plans": shared,
+                    "variables": variables,
+                    "rules": rules,
+                    "ground_s": round(reasoner.ground_seconds, 3),
+                    "first_solve_s": round(first, 3),
+                }
+                rows.append(row)
+                print(
+                    f"{spec.label} | {seed} | {'yes' if shared else 'no'} | {variables} | "
+                    f"{rules} | {row['ground_s']:.2f} | {first:.2f}",
+                    flush=True,
+                )
+    out = ROOT / "bench" / "results" / "agent-histories.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps({"seeds": list(seeds), "histories": rows}, indent=2) + "\n")
+
+
 def _family_table(rows: Sequence[Mapping[str, Any]]) -> None:
     """Per size and sharing, over the seeds: runs under 10 s, median and largest wall time,
     budget hits."""
@@ -390,6 +438,11 @@ def main() -> None:
         "--uavs", action="store_true", help="49-144 locations with 3 and 4 UAVs: the goal's map"
     )
     parser.add_argument(
+        "--histories",
+        action="store_true",
+        help="every size's first history program: its size, grounding and first solve",
+    )
+    parser.add_argument(
         "--sharing",
         choices=("off", "on", "both"),
         default="both",
@@ -398,18 +451,21 @@ def main() -> None:
     parser.add_argument(
         "--seeds",
         default=str(GRID[0].seed),
-        help="with --uavs: the generated missions' seeds, comma-separated (default: 7)",
+        help="with --uavs, --histories: the missions' seeds, comma-separated (default: 7)",
     )
     parser.add_argument(
         "--sizes",
         default=None,
-        help="with --uavs: only these missions, comma-separated labels (e.g. 4u/8t/81l)",
+        help="with --uavs, --histories: only these missions, comma-separated (e.g. 4u/8t/81l)",
     )
     args = parser.parse_args()
+    seeds = [int(s) for s in args.seeds.split(",")]
+    sizes = None if args.sizes is None else set(args.sizes.split(","))
+    if args.histories:
+        histories(seeds, sizes)
+        return
     if args.uavs:
         sharing = {"off": (False,), "on": (True,), "both": (False, True)}[args.sharing]
-        seeds = [int(s) for s in args.seeds.split(",")]
-        sizes = None if args.sizes is None else set(args.sizes.split(","))
         uav_grid(args.jobs, sharing, seeds, sizes)
         return
     if args.budgets:

@@ -263,6 +263,26 @@ def test_the_history_is_ground_only_as_far_as_its_checks_need_and_a_plan_looks_f
     assert r.bound == 7
 
 
+def test_the_history_reports_its_program_size_which_grows_with_the_steps_ground():
+    m = _line_mission()
+    path = tuple((x, 0) for x in range(7))
+    agent_mission = brief(m, _plan(m, {"u1": path}, 6), "u1").mission
+    r = Reasoner(agent_mission, "u1", {"u1": path}, bound=0)
+    r.observe(GroundTruth(m).observe("u1"))
+    assert r.consistent(0) is True
+    variables, rules = r.history_size()
+    assert variables > 0 and rules > 0
+    r.ensure(6)
+    assert r.consistent(0) is True
+    more_variables, more_rules = r.history_size()
+    assert more_variables > variables and more_rules > rules
+    # Without reuse every call grounds a program of its own: there is no one history.
+    scratch = Reasoner(agent_mission, "u1", {"u1": path}, reuse=False)
+    scratch.observe(GroundTruth(m).observe("u1"))
+    assert scratch.consistent(0) is True
+    assert scratch.history_size() == (0, 0)
+
+
 def test_a_first_plan_program_too_short_for_the_goal_stops_at_its_first_model():
     m = _line_mission(length=10, horizon=20)
     path = tuple((x, 0) for x in range(10))

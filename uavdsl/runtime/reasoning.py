@@ -474,6 +474,16 @@ class Reasoner:
             self.ground_seconds += time.perf_counter() - t0
         self.bound = new
 
+    def history_size(self) -> tuple[int, int]:
+        """The history program's solver variables and rules, read from clingo's statistics
+        of the last solve call: what every call on it pays for (``bench/bench_agents.py
+        --histories``). ``(0, 0)`` without reuse (every call grounds its own program) or
+        when clingo has no statistics of the program (read it after a call, not before)."""
+        if self._ctl is None or "problem" not in self._ctl.statistics:
+            return 0, 0
+        problem = self._ctl.statistics["problem"]
+        return int(problem["generator"]["vars"]), int(problem["lp"]["rules"])
+
     @staticmethod
     def _add_part(ctl: clingo.Control, name: str, facts: str, rules: str, step: int) -> None:
         ctl.add(name, [], facts)
