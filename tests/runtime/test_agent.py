@@ -269,6 +269,9 @@ def test_the_history_reports_its_program_size_which_grows_with_the_steps_ground(
     agent_mission = brief(m, _plan(m, {"u1": path}, 6), "u1").mission
     r = Reasoner(agent_mission, "u1", {"u1": path}, bound=0)
     r.observe(GroundTruth(m).observe("u1"))
+    # Asked before any call, it reads nothing: clingo's statistics read that early
+    # would stay empty after the first call.
+    assert r.history_size() == (0, 0)
     assert r.consistent(0) is True
     variables, rules = r.history_size()
     assert variables > 0 and rules > 0

@@ -409,6 +409,9 @@ class Reasoner:
         self._base_seen = -1
         """The last step at which the agent observed the base's pictures (in contact with it)."""
         self._ctl: clingo.Control | None = None
+        self._ctl_solved = False
+        """Whether the history control has been solved: clingo's statistics read before its
+        first solve stay those of no solve after it, conflicts included."""
         self.ground_seconds = 0.0
         if reuse:
             t0 = time.perf_counter()
@@ -477,9 +480,10 @@ class Reasoner:
     def history_size(self) -> tuple[int, int]:
         """The history program's solver variables and rules, read from clingo's statistics
         of the last solve call: what every call on it pays for (``bench/bench_agents.py
-        --histories``). ``(0, 0)`` without reuse (every call grounds its own program) or
-        when clingo has no statistics of the program (read it after a call, not before)."""
-        if self._ctl is None or "problem" not in self._ctl.statistics:
+        --histories``). ``(0, 0)`` without reuse (every call grounds its own program) and
+        before the first call: reading the statistics earlier would leave those of the
+        first call unread (``_ctl_solved``)."""
+        if self._ctl is None or not self._ctl_solved:
             return 0, 0
         problem = self._ctl.statistics["problem"]
         return int(problem["generator"]["vars"]), int(problem["lp"]["rules"])
@@ -667,7 +671,9 @@ class Reasoner:
         # agent.lp's #heuristic serves the locating call only.
         heuristic = "Domain" if function == "locate" else _default_heuristic()
         ctl.configuration.solver.heuristic = heuristic  # type: ignore[union-attr]
-        return self._run(ctl, function, now, optimize, t0, ground, assumptions, record)
+        result = self._run(ctl, function, now, optimize, t0, ground, assumptions, record)
+        self._ctl_solved = self._ctl is not None
+        return result
 
     def _run(
         self,
