@@ -22,8 +22,10 @@ function, the largest number of conflicts a call needed: the measurement behind
 ``uavdsl.runtime.reasoning.CONFLICT_BUDGET``.
 
 ``--functions N`` instead simulates one scale instance of N locations (64, 81,
-100, 144) with one thread and prints, per reasoning function, its calls,
-seconds, conflicts and budget hits: where the time goes.
+100, 144) with one thread (``--sharing on``: plans shared) and prints, per
+reasoning function, its calls, seconds (of which grounding, and clasp's
+preparation of the program before the search), conflicts and budget hits:
+where the time goes.
 
 ``--uavs`` instead simulates the family's shape at 49 to 144 locations with 3
 and with 4 UAVs (``GRID``): which sizes simulate in under 10 s, and how much of
@@ -33,7 +35,7 @@ other, and the ratio of their CPU times is printed (``--sharing`` runs one).
 ``--seeds 7,8,9`` generates each size with every seed given (the family, not one
 mission of it) and closes with the runs under 10 s per size; ``--sizes`` picks sizes.
 
-    python bench/bench_agents.py [--quick] [--budgets] [--functions N] [--jobs N]
+    python bench/bench_agents.py [--quick] [--budgets] [--functions N [--sharing on]] [--jobs N]
                                  [--uavs [--sharing S] [--seeds 7,8,...] [--sizes L,...]]
                                  [--histories [--seeds 7,8,...] [--sizes L,...]]
 
@@ -46,7 +48,7 @@ and to prepare and run its first solve. Those are what every call on it pays for
 reason at the same time (default: one per core); the first scale instance also
 runs with one, and the ratio of the two wall times is printed. Writes
 bench/results/agents.json (or bench/results/agent-budgets.json,
-bench/results/agent-functions-N.json, bench/results/agent-uavs.json,
+bench/results/agent-functions-N[-shared].json, bench/results/agent-uavs.json,
 bench/results/agent-histories.json).
 """
 
@@ -209,8 +211,10 @@ def budgets() -> None:
     out.write_text(json.dumps(doc, indent=2) + "\n")
 
 
-def functions(locations: int) -> None:
-    """Where one scale instance's reasoning goes, per function, with one thread.
+def functions(locations: int, shared: bool = False) -> None:
+    """Where one scale instance's reasoning goes, per function, with one thread, plans
+    shared or not: calls, seconds, and of those the seconds grounding (a new plan's
+    program) and preparing the program before the search (clasp's, inside each solve).
 
     Conflicts and calls are deterministic; compare seconds only between runs made
     side by side.
@@ -218,40 +222,55 @@ def functions(locations: int) -> None:
     spec = BY_LOCATIONS[locations]
     mission, plan = scale_mission(spec)
     c0 = time.process_time()
-    report = simulate(mission, plan, jobs=1)
+    report = simulate(mission, plan, jobs=1, share_plans=shared)
     cpu = time.process_time() - c0
     per: dict[str, dict[str, float]] = defaultdict(
-        lambda: {"calls": 0, "seconds": 0.0, "conflicts": 0, "budget_hits": 0}
+        lambda: {
+            "calls": 0,
+            "seconds": 0.0,
+            "ground_seconds": 0.0,
+            "prepare_seconds": 0.0,
+            "conflicts": 0,
+            "budget_hits": 0,
+        }
     )
     for agent in report.agents.values():
         for c in agent.calls:
             row = per[c.function]
             row["calls"] += 1
             row["seconds"] += c.seconds
+            row["ground_seconds"] += c.ground_seconds
+            row["prepare_seconds"] += c.prepare_seconds
             row["conflicts"] += c.conflicts
             row["budget_hits"] += c.stopped_by == "budget"
     explanations = sum(len(a.explanations) for a in report.agents.values())
     replans = sum(a.replans for a in report.agents.values())
+    history = sum(a.ground_seconds for a in report.agents.values())
     print(
-        f"{spec.label}: cpu {cpu:.1f} s, length {report.metrics.length}, "
-        f"{explanations} explanations, {replans} new plans"
+        f"{spec.label}{' (plans shared)' if shared else ''}: cpu {cpu:.1f} s, "
+        f"length {report.metrics.length}, {explanations} explanations, {replans} new plans, "
+        f"histories ground in {history:.1f} s"
     )
-    print("function | calls | seconds | conflicts | budget hits")
+    print("function | calls | seconds | of which grounding | preparing | conflicts | budget hits")
     for function, row in sorted(per.items()):
         print(
-            f"{function} | {row['calls']} | {row['seconds']:.1f} | {row['conflicts']} | "
-            f"{row['budget_hits']}"
+            f"{function} | {row['calls']} | {row['seconds']:.1f} | {row['ground_seconds']:.1f} | "
+            f"{row['prepare_seconds']:.1f} | {row['conflicts']} | {row['budget_hits']}"
         )
-    out = ROOT / "bench" / "results" / f"agent-functions-{locations}.json"
+    name = f"agent-functions-{locations}{'-shared' if shared else ''}.json"
+    out = ROOT / "bench" / "results" / name
     out.parent.mkdir(parents=True, exist_ok=True)
     doc = {
         "mission": spec.label,
+        "share_plans": shared,
         "cpu_s": round(cpu, 3),
         "length": report.metrics.length,
         "explanations": explanations,
         "replans": replans,
+        "history_ground_s": round(history, 3),
         "functions": {
-            f: {**row, "seconds": round(row["seconds"], 3)} for f, row in sorted(per.items())
+            f: {k: round(v, 3) if isinstance(v, float) else v for k, v in row.items()}
+            for f, row in sorted(per.items())
         },
     }
     out.write_text(json.dumps(doc, indent=2) + "\n")
@@ -446,7 +465,7 @@ def main() -> None:
         "--sharing",
         choices=("off", "on", "both"),
         default="both",
-        help="with --uavs: the agents' plans not shared, shared, or both (default)",
+        help="with --uavs: plans not shared, shared, or both (default); --functions: on or not",
     )
     parser.add_argument(
         "--seeds",
@@ -472,7 +491,7 @@ def main() -> None:
         budgets()
         return
     if args.functions is not None:
-        functions(args.functions)
+        functions(args.functions, shared=args.sharing == "on")
         return
     mission = load_checked(ROOT / "missions" / "relay_failure.mission")
     plan = plan_mission(mission, "aware").plan

@@ -68,6 +68,8 @@ def test_the_bundled_missions_never_hit_the_budget_and_every_call_counts_its_con
     dating = [c.conflicts for c in calls if c.function == "date"]
     assert dating and max(dating) < DATING_BUDGET // 10
     assert report.to_dict()["reproducible"] is True
+    # Each call's time holds its program's preparation, which precedes the search.
+    assert all(0 < c.prepare_seconds < c.seconds for c in calls)
 
 
 def test_a_tiny_budget_stops_calls_the_same_way_every_time_and_says_so():

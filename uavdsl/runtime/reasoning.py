@@ -144,6 +144,9 @@ class CallStats:
     ground_seconds: float = 0.0
     conflicts: int = 0
     """Conflicts the solver met in this call (deterministic: the budget counts them)."""
+    prepare_seconds: float = 0.0
+    """Of ``seconds``, those clasp spent preparing the program before any search: they
+    grow with the program, and with what was ground since its last call."""
 
     @property
     def stopped_by(self) -> str | None:
@@ -712,9 +715,13 @@ class Reasoner:
             return not stopped_early
 
         limit = self.time_limit
+        prepared = time.perf_counter()
         with ctl.solve(  # type: ignore[call-overload]
             on_model=on_model, async_=True, assumptions=list(assumptions)
         ) as handle:
+            # The solve call returns once clasp has prepared the program and the
+            # search has started on its own thread.
+            prepare = time.perf_counter() - prepared
             finished = handle.wait(limit)
             if not finished:
                 handle.cancel()
@@ -742,7 +749,9 @@ class Reasoner:
         symbols, cost = found[-1] if found else ((), ())
         if record:
             self.calls.append(
-                CallStats(function, now, time.perf_counter() - t0, status, ground, conflicts)
+                CallStats(
+                    function, now, time.perf_counter() - t0, status, ground, conflicts, prepare
+                )
             )
         return _Result(status, symbols, cost, core)
 
