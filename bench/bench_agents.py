@@ -313,6 +313,17 @@ def _heard(
     return bool(made) and any({uav, partner} <= g for g in groups.get(made[-1], []))
 
 
+def _family(seeds: Sequence[int], sizes: Collection[str] | None) -> list[Instance]:
+    """Every size of ``GRID`` (or those labelled in ``sizes``), generated with each of
+    ``seeds``: size by size, the seeds in the order given."""
+    return [
+        dataclasses.replace(spec, seed=seed)
+        for spec in GRID
+        if sizes is None or spec.label in sizes
+        for seed in seeds
+    ]
+
+
 def uav_grid(
     jobs: int | None,
     sharing: tuple[bool, ...],
@@ -332,13 +343,7 @@ def uav_grid(
         " | naming a partner anew | of which announceable | new plans | length | under 10 s"
         " | CPU vs not shared"
     )
-    specs = [
-        dataclasses.replace(spec, seed=seed)
-        for spec in GRID
-        if sizes is None or spec.label in sizes
-        for seed in seeds
-    ]
-    for spec in specs:
+    for spec in _family(seeds, sizes):
         mission, plan = scale_mission(spec)
         alone: float | None = None
         for shared in sharing:
@@ -391,33 +396,30 @@ def histories(seeds: Sequence[int], sizes: Collection[str] | None) -> None:
     there)."""
     rows = []
     print("mission | seed | plans shared | solver variables | rules | ground s | first solve s")
-    for spec in GRID:
-        if sizes is not None and spec.label not in sizes:
-            continue
-        for seed in seeds:
-            mission, plan = scale_mission(dataclasses.replace(spec, seed=seed))
-            briefing = brief(mission, plan, mission.uavs[0])
-            for shared in (False, True):
-                reasoner = Agent(briefing, share_plans=shared).reasoner
-                t0 = time.perf_counter()
-                reasoner.consistent(0)
-                first = time.perf_counter() - t0
-                variables, rules = reasoner.history_size()
-                row = {
-                    "mission": spec.label,
-                    "seed": seed,
-                    "share_plans": shared,
-                    "variables": variables,
-                    "rules": rules,
-                    "ground_s": round(reasoner.ground_seconds, 3),
-                    "first_solve_s": round(first, 3),
-                }
-                rows.append(row)
-                print(
-                    f"{spec.label} | {seed} | {'yes' if shared else 'no'} | {variables} | "
-                    f"{rules} | {row['ground_s']:.2f} | {first:.2f}",
-                    flush=True,
-                )
+    for spec in _family(seeds, sizes):
+        mission, plan = scale_mission(spec)
+        briefing = brief(mission, plan, mission.uavs[0])
+        for shared in (False, True):
+            reasoner = Agent(briefing, share_plans=shared).reasoner
+            t0 = time.perf_counter()
+            reasoner.consistent(0)
+            first = time.perf_counter() - t0
+            variables, rules = reasoner.history_size()
+            row = {
+                "mission": spec.label,
+                "seed": spec.seed,
+                "share_plans": shared,
+                "variables": variables,
+                "rules": rules,
+                "ground_s": round(reasoner.ground_seconds, 3),
+                "first_solve_s": round(first, 3),
+            }
+            rows.append(row)
+            print(
+                f"{spec.label} | {spec.seed} | {'yes' if shared else 'no'} | {variables} | "
+                f"{rules} | {row['ground_s']:.2f} | {first:.2f}",
+                flush=True,
+            )
     out = ROOT / "bench" / "results" / "agent-histories.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"seeds": list(seeds), "histories": rows}, indent=2) + "\n")
