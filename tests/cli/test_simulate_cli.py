@@ -153,6 +153,7 @@ def test_verbose_adds_the_raw_observations_and_every_call_s_statistics():
     assert r.exit_code == 0, r.output
     assert "    obs(" in r.output
     assert re.search(r"u1 calls at step 0: reality check sat \(\d+ ms", r.output)
+    assert re.search(r"reality check sat \(\d+ ms\), plan check sat \(\d+ ms", r.output)
 
 
 def test_quiet_prints_the_outcome_only():

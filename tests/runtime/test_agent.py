@@ -6,8 +6,6 @@ import ast
 import gc
 from pathlib import Path
 
-import clingo
-
 import uavdsl.runtime.agent as agent_module
 import uavdsl.runtime.reasoning as reasoning_module
 from tests.support.missions import tiny_mission
@@ -207,8 +205,8 @@ def test_a_new_plan_that_goes_as_predicted_needs_no_reality_check_at_the_next_st
 def test_a_history_that_contradicts_itself_is_diagnosed_without_a_second_check():
     agent, decisions = _fly_the_line([Event(3, "fail", ("r1",))], 4)
     assert decisions[3].explanation == ("break(r1)",)
-    # The failed reality check's unsat core needs none of the plan's assumptions, so
-    # the history is inconsistent (no second "unexpected" call); and the model of
+    # The reality check's first call finds no model of the history: no plan check,
+    # and consistent knows the answer (no second "unexpected" call); and the model of
     # the explanation lacks t1 at the base, so goal_achieved needs no call either.
     # What the agent expected at 3 is the last check's model (see below).
     at_3 = [c.function for c in agent.reasoner.calls if c.step == 3]
@@ -223,44 +221,52 @@ def test_what_the_agent_expected_is_read_from_the_model_of_its_last_check():
     assert decisions[3].unexpected == ("obs(in_contact(u1,r1),false,3)",)
 
 
-def test_a_plan_that_fails_on_its_own_leaves_the_history_to_be_checked():
+def test_a_plan_that_fails_on_its_own_leaves_the_history_consistent_without_a_second_call():
     m = _line_mission()
     path = tuple((x, 0) for x in range(7))
     r = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path})
     r.observe(GroundTruth(m).observe("u1"))
-    # (5, 0) is five moves away: the plan fails, the history is fine.
+    # (5, 0) is five moves away: the plan fails ahead of now, the history is fine,
+    # and the reality check's first call already said so.
     assert r.plan_holds(0, {1: (5, 0)}, None) is False
     assert r.consistent(0) is True
-    assert [c.function for c in r.calls] == ["unexpected", "unexpected"]
+    assert [c.function for c in r.calls] == ["unexpected", "plan_check"]
+    assert [c.status for c in r.calls] == ["sat", "unsat"]
 
 
-def test_a_call_about_the_history_fixes_the_future_and_a_plan_check_does_not():
+def test_a_plan_is_checked_ahead_of_now_from_the_state_now_and_the_goal_it_promised():
     m = _line_mission()
     path = tuple((x, 0) for x in range(7))
     r = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path})
     r.observe(GroundTruth(m).observe("u1"))
-    moved = [(clingo.parse_term("h(at(u1,(1,0)),1)"), True)]
-    # explain, expect, locate, goal_achieved and consistent: the agent stays after now
-    # (agent.lp's still/1), so the solver has no future to search ...
-    past = r._solve("unexpected", 0, r._externals(0), optimize=False, assumptions=moved)
-    assert past.status == "unsat"
-    # ... while plan_holds checks a plan that flies on.
-    assert r.plan_holds(0, {1: (1, 0), 2: (2, 0)}, None) is True
+    plan = dict(enumerate(path))
+    assert r.plan_holds(0, plan, 6) is True
+    # t1 reaches the base at step 6 on this plan, not earlier: a plan that promised
+    # it at 5 fails, one that stops short of t1 fails with any goal.
+    fresh = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path})
+    fresh.observe(GroundTruth(m).observe("u1"))
+    assert fresh.plan_holds(0, plan, 5) is False
+    assert fresh.plan_holds(0, dict(enumerate(path[:4])), 6) is False
+    assert fresh.plan_holds(0, dict(enumerate(path[:4])), None) is True
 
 
-def test_the_history_is_ground_only_as_far_as_its_checks_need_and_a_plan_looks_further():
+def test_the_history_is_ground_only_up_to_now_and_a_plan_looks_further():
     m = _line_mission()
     path = tuple((x, 0) for x in range(7))
     r = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path}, bound=0)
     world = GroundTruth(m)
     r.observe(world.observe("u1"))
     outcome = r.compute_plan(0)
-    # Six moves are needed, more than the history holds: the plan's own program
-    # looks further, and the history grows only when a check needs it.
+    # Six moves are needed: the plan's own program looks further than the history,
+    # which holds no step after the last observed one, whatever a check asks.
     assert outcome is not None and outcome.reaches_goal and outcome.received == {"t1": 6}
-    assert r.bound == 1 < r.plan_bound
+    assert r.bound == 0 and r.plan_bound >= 6
     assert r.plan_holds(0, dict(enumerate(outcome.path)), 6) is True
-    assert r.bound == 7
+    assert r.bound == 0
+    r.record(0, (1, 0))
+    world.advance({"u1": (1, 0)})
+    r.observe(world.observe("u1"))
+    assert r.bound == 1
 
 
 def test_the_history_reports_its_program_size_which_grows_with_the_steps_ground():
@@ -275,8 +281,12 @@ def test_the_history_reports_its_program_size_which_grows_with_the_steps_ground(
     assert r.consistent(0) is True
     variables, rules = r.history_size()
     assert variables > 0 and rules > 0
-    r.ensure(6)
-    assert r.consistent(0) is True
+    world = GroundTruth(m)
+    for s in range(3):
+        r.record(s, path[s + 1])
+        world.advance({"u1": path[s + 1]})
+        r.observe(world.observe("u1"))
+    assert r.consistent(3) is True
     more_variables, more_rules = r.history_size()
     assert more_variables > variables and more_rules > rules
     # Without reuse every call grounds a program of its own: there is no one history.

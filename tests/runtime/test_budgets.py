@@ -136,9 +136,9 @@ def _first_new_plan(monkeypatch, mission, plan) -> tuple[Reasoner, int, str]:
     made: list[tuple[int, int, str]] = []
     replan_instance = Reasoner._replan_instance
 
-    def recording(reasoner: Reasoner, now: int, model) -> str:
-        instance = replan_instance(reasoner, now, model)
-        if reasoner.uav == "u1":
+    def recording(reasoner: Reasoner, now: int, model, pessimistic: bool = True) -> str:
+        instance = replan_instance(reasoner, now, model, pessimistic)
+        if reasoner.uav == "u1" and pessimistic:  # a new plan's, not a plan check's
             made.append((now, reasoner.plan_bound, instance))
         return instance
 

@@ -134,7 +134,10 @@ def test_an_agent_expects_a_partner_where_its_told_plan_says_even_at_full_speed_
     assert path is not None and len(path) > 10
     reasoner = Reasoner(mission, "u1", plan.paths, share_plans=True)
     reasoner.hear(ToldPlan("u2", 0, path))
-    model = reasoner._solve("unexpected", 0, reasoner._externals(0, ahead=True), optimize=False)
+    # The history as it grows to the plan's end (u1 stays at its start, observing nothing).
+    reasoner._ground_to(len(path) - 1)
+    last = len(path) - 1
+    model = reasoner._solve("unexpected", last, reasoner._externals(last), optimize=False)
     assert model.has_model
     expected = {
         clingo.Function(

@@ -179,7 +179,7 @@ class AgentReport:
     calls: tuple[CallStats, ...] = field(default=(), compare=False)
     ground_seconds: float = field(default=0.0, compare=False)
     ground_steps: int = field(default=0, compare=False)
-    """The last step the agent's program was ground to (its history and its lookahead)."""
+    """The last step the agent's history program was ground to: the last step it observed."""
     work: int = field(default=0, compare=False)
     """The size of every program it solved, summed (``limits.MAX_REASONING_WORK``)."""
 
@@ -355,7 +355,7 @@ class Agent:
                     f"{first}'s plan crosses its own: it keeps it a step while {first} replans"
                 )
             elif consistent:
-                notes.append("the plan no longer reaches the goal in any model of the history")
+                notes.append("the plan no longer reaches the goal from the state it believes in")
             else:
                 unexpected = tuple(literal_text(lit, n) for lit in r.expected(n, literals))
                 first = len(r.calls)

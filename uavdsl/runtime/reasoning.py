@@ -2,12 +2,18 @@
 
 :class:`Reasoner` grounds, once per agent, the planner's domain modules
 (``motion.lp``, ``network.lp``, ``pictures.lp``, ``aware.lp`` from
-:mod:`uavdsl.compile`) with the agent's own module ``asp/agent.lp``, as far as
-its plans need. The history then grows by small program parts: ``observed(s)``
-with the ``obs/3`` facts of step ``s`` and ``did(s)`` with its ``hpd/2`` fact.
-Each call only switches externals (``explaining/1``, ``accepted/2``,
-``goal_check/1``, ``locating``, ``heed/1``, ``still/1``) and solves:
+:mod:`uavdsl.compile`) with the agent's own module ``asp/agent.lp``. The
+program holds the history and nothing after it: it grows by one step at each
+observation, multi-shot, after the ``hpd/2`` fact of the move the agent
+attempted (so its own moves in the history are facts, not choices), then by
+the ``observed(s)`` part with the ``obs/3`` facts of step ``s``. Each call only
+switches externals (``explaining/1``, ``accepted/2``, ``goal_check/1``,
+``locating``, ``heed/1``) and solves:
 
+- :meth:`Reasoner.plan_holds` -- the reality check of every step: is the history
+  consistent (a model, with the state at now it gives), and does the current
+  plan still reach the goal from that state (``asp/replan.lp`` with the plan's
+  moves fixed, which is propagation alone)?
 - :meth:`Reasoner.consistent` -- the negation of the paper's ``unexpected``:
   is the history a model of the domain with the accepted explanation and the
   others following the mission plan?
@@ -234,11 +240,6 @@ _TRUE, _FALSE = clingo.Function("true"), clingo.Function("false")
 _PLAN_MARGIN = 6
 """Steps a new plan's first program looks beyond the furthest step the agent needs (its
 current plan's end, now + 1): room for a plan a little longer than the current one."""
-_HISTORY_MARGIN = 1
-"""Steps the history program is ground beyond the furthest step its calls need (now + 1,
-the current plan's goal step). Every call costs in proportion to the program's size,
-the steps ahead included (clasp updates and prepares the whole program for each
-solve), so the history holds no more future than its reality check reads."""
 
 
 def _lossy(mission: Mission) -> bool:
@@ -283,9 +284,6 @@ class _Result:
     status: Status
     symbols: tuple[clingo.Symbol, ...]
     cost: tuple[int, ...]
-    core: frozenset[int] = frozenset()
-    """On ``unsat`` under assumptions: the atoms of the assumptions (and externals) that
-    the solver's final conflict needed, as clingo's program literals."""
 
     @property
     def has_model(self) -> bool:
@@ -359,13 +357,12 @@ class Reasoner:
         self.reuse = reuse
         self.horizon = mission.horizon
         needed = self.horizon if bound is None else bound
-        self.bound = max(1, min(needed + _HISTORY_MARGIN, self.horizon))
-        """The history program's last step ground so far: ``bound`` (the furthest step
-        the agent expects to need, e.g. the mission plan's length) plus a step;
-        :meth:`ensure` extends it."""
+        self.bound = 0
+        """The history program's last step ground so far: the last step observed."""
         self.plan_bound = max(1, min(needed + _PLAN_MARGIN, self.horizon))
-        """The last step a new plan's first program holds, extended by :meth:`ensure`
-        with a wider margin than the history."""
+        """The last step a new plan's first program holds: ``bound`` (the furthest step
+        the agent expects to need, e.g. the mission plan's length) plus a margin;
+        :meth:`ensure` extends it."""
         self.lookahead = lookahead(mission)
         """How far beyond ``now`` a plan may look: never further than the horizon."""
         self.calls: list[CallStats] = []
@@ -385,7 +382,8 @@ class Reasoner:
         self._replan_modules = (*strategy_modules("aware", planner=False), REPLAN_MODULE)
         self._mission_plan = {v: tuple(p) for v, p in mission_plan.items()}
         self._parts: list[tuple[str, str, str, int]] = []
-        """History parts in order: (name, facts, rule part or "" for none, step)."""
+        """History parts in order: (name, facts, rule part or "" for none, step); a part
+        named "" grounds the domain's ``step`` and ``check`` of its step."""
         self._observed: set[int] = set()
         self._ignored: set[int] = set()
         self._accepted: tuple[tuple[clingo.Symbol, int], ...] = ()
@@ -393,8 +391,9 @@ class Reasoner:
         self._symbols: dict[Hypothesis, tuple[clingo.Symbol, int]] = {}
         self._counter_step = -1
         self._counter_model = False
-        self._inconsistent: tuple[int, int] | None = None
-        """(version, step) at which :meth:`plan_holds` found the history itself inconsistent."""
+        self._located: tuple[tuple[int, int, bool], _Result] | None = None
+        """((version, step, custody), model) of the last locating call: :meth:`plan_holds`
+        and :meth:`compute_plan` at the same step and version share it."""
         self._told: dict[str, list[ToldPlan]] = {}
         """The plans heard from each partner, in the order it made them (the order they are
         heard in). Each holds until the next one starts."""
@@ -408,7 +407,6 @@ class Reasoner:
         or new steps ahead (a model that covers those steps is a model of them)."""
         self.witnessed = 0
         """Reality checks answered by the last model, without a solver call."""
-        self._explained_at = self.horizon
         self._base_seen = -1
         """The last step at which the agent observed the base's pictures (in contact with it)."""
         self._ctl: clingo.Control | None = None
@@ -448,37 +446,32 @@ class Reasoner:
         return "\n".join(lines) + "\n"
 
     def _fresh(self) -> clingo.Control:
-        """A control with the domain ground to the bound and the whole history so far."""
+        """A control with the domain at step 0 and the whole history so far, in its order."""
         ctl = clingo.Control([*_OPTIONS, f"--seed={self.seed}"])
         ctl.add("base", [], self._base)
         for module in self._modules:
             ctl.load(str(module))
-        parts: list[tuple[str, Sequence[clingo.Symbol]]] = [("base", []), ("check", [_num(0)])]
-        parts += _steps(1, self.bound)
-        ctl.ground(parts)
+        ctl.ground([("base", []), ("check", [_num(0)])])
         for name, facts, rules, step in self._parts:
             self._add_part(ctl, name, facts, rules, step)
         return ctl
 
     def ensure(self, step: int) -> None:
-        """Make ``step`` the furthest step needed so far: the history is ground at least to
-        it (plus ``_HISTORY_MARGIN``), a new plan looks at least ``_PLAN_MARGIN`` beyond it;
-        never past the horizon.
-
-        Grounding only as far as the calls need keeps the program small (most
-        missions end long before their horizon); the steps are added multi-shot,
-        so nothing ground before is ground again.
-        """
+        """Make ``step`` the furthest step a plan needs so far: a new plan's first program
+        looks at least ``_PLAN_MARGIN`` beyond it, never past the horizon."""
         if step > self.plan_bound:
             self.plan_bound = min(self.horizon, step + _PLAN_MARGIN)
-        if step <= self.bound or self.bound >= self.horizon:
-            return
-        new = min(self.horizon, step + _HISTORY_MARGIN)
-        if self._ctl is not None:
-            t0 = time.perf_counter()
-            self._ctl.ground(_steps(self.bound + 1, new))
-            self.ground_seconds += time.perf_counter() - t0
-        self.bound = new
+
+    def _ground_to(self, step: int) -> None:
+        """Ground the history's domain up to ``step``, one step at a time, multi-shot.
+
+        Each step is ground after the agent's move before it (``record``), so that
+        move is a fact of the step, and no step after the last observed is ground:
+        nothing ground before is ground again, and no call pays for a future.
+        """
+        for t in range(self.bound + 1, min(step, self.horizon) + 1):
+            self._extend("", "", "", t)
+            self.bound = t
 
     def history_size(self) -> tuple[int, int]:
         """The history program's solver variables and rules, read from clingo's statistics
@@ -493,6 +486,9 @@ class Reasoner:
 
     @staticmethod
     def _add_part(ctl: clingo.Control, name: str, facts: str, rules: str, step: int) -> None:
+        if not name:
+            ctl.ground(_steps(step, step))
+            return
         ctl.add(name, [], facts)
         ctl.ground([(name, []), *([(rules, [_num(step)])] if rules else [])])
 
@@ -511,6 +507,7 @@ class Reasoner:
         literals = observation.fluents(m.radio_nodes, m.uavs, m.targets, m.base)
         s = observation.step
         self.ensure(s + 1)
+        self._ground_to(s)
         facts = [
             _fact("obs", fluent_symbol(f), _TRUE if v else _FALSE, _num(s)) for f, v in literals
         ]
@@ -522,13 +519,15 @@ class Reasoner:
         return literals
 
     def record(self, step: int, move_to: Point | None) -> None:
-        """Add ``hpd(move(U, L), step)`` for the move attempted during ``step`` (none: a stay)."""
-        facts = ""
-        if move_to is not None:
-            self._tried[step] = move_to
-            act = clingo.Function("move", [name_term(self.uav), point_term(move_to)])
-            facts = _fact("hpd", act, _num(step)) + "\n"
-        self._extend(f"hpd_{step}", facts, "did", step)
+        """Add ``hpd(move(U, L), step)`` for the move attempted during ``step`` (none: a stay).
+
+        The fact is ground before ``step + 1`` is: agent.lp's step then derives the move
+        from it (or a stay, when a block explains it)."""
+        if move_to is None:
+            return
+        self._tried[step] = move_to
+        act = clingo.Function("move", [name_term(self.uav), point_term(move_to)])
+        self._extend(f"hpd_{step}", _fact("hpd", act, _num(step)) + "\n", "", step)
 
     def hear(self, told: ToldPlan) -> None:
         """Expect ``told.uav`` to follow the plan it told (plan sharing) from its step on.
@@ -542,6 +541,8 @@ class Reasoner:
         """
         if not self.share_plans:
             raise ValueError(f"agent {self.uav} heard a plan, but plans are not shared")
+        if told.step > self.bound:
+            raise ValueError(f"agent {self.uav} heard a plan of step {told.step} before it")
         self._told.setdefault(told.uav, []).append(told)
         self._version += 1
         where = clingo.Function("at", [name_term(told.uav), point_term(told.path[0])])
@@ -579,7 +580,6 @@ class Reasoner:
         """
         self._counter_step = -1
         self._version += 1
-        self._explained_at = now
         self._accepted = tuple(self._symbols[h] for h in explanation.hypotheses)
         if explanation.unfinished and not _lossy(self.mission):
             self._counter_step, self._counter_model = now, True
@@ -594,33 +594,21 @@ class Reasoner:
         goal: bool = False,
         locating: bool = False,
         heed_now: bool = True,
-        ahead: bool = False,
+        custody: bool = True,
     ) -> dict[clingo.Symbol, bool]:
         want: dict[clingo.Symbol, bool] = {}
-        if not ahead:
-            # agent.lp's still/1: nothing after now matters to this call, so the
-            # agent and the UAVs that move unpredictably stay from now on.
-            for s in range(now, self.bound):
-                want[clingo.Function("still", [_num(s)])] = True
-                want[clingo.Function("frozen", [_num(s)])] = True
         if explaining:
             for s in range(-1, now):
                 want[clingo.Function("explaining", [_num(s)])] = True
         else:
             for e, s in self._accepted:
                 want[clingo.Function("accepted", [e, _num(s)])] = True
-            # A UAV explained as unpredictable is expected to stay where it is now
-            # (compute_plan's assumption); its moves in the history are what the
-            # accepted explanation says it may do, so seeing it move again is no
-            # surprise: only a plan that relied on it is checked against it.
-            for s in range(max(self._explained_at, now), self.bound):
-                want[clingo.Function("frozen", [_num(s)])] = True
         if goal:
             want[clingo.Function("goal_check", [_num(now)])] = True
         if locating:
             want[_LOCATING] = True
             want[clingo.Function("now", [_num(now)])] = True
-        if (locating or goal) and _lossy(self.mission):
+        if (locating or goal) and custody and _lossy(self.mission):
             # transfer.lp: the agent keeps custody of its pictures until it sees the base
             for s in range(self._base_seen + 1, self.bound + 1):
                 want[clingo.Function("custody", [_num(s)])] = True
@@ -647,9 +635,6 @@ class Reasoner:
         now: int,
         want: dict[clingo.Symbol, bool],
         optimize: bool,
-        *,
-        assumptions: Sequence[tuple[clingo.Symbol, bool]] = (),
-        record: bool = True,
     ) -> _Result:
         """Switch the externals to ``want`` and solve within the function's conflict budget.
 
@@ -671,10 +656,10 @@ class Reasoner:
             for sym in want:
                 ctl.assign_external(sym, True)
             ground = time.perf_counter() - t0
-        # agent.lp's #heuristic serves the locating call only.
-        heuristic = "Domain" if function == "locate" else _default_heuristic()
+        # agent.lp's #heuristic serves the locating calls only.
+        heuristic = "Domain" if want.get(_LOCATING) else _default_heuristic()
         ctl.configuration.solver.heuristic = heuristic  # type: ignore[union-attr]
-        result = self._run(ctl, function, now, optimize, t0, ground, assumptions, record)
+        result = self._run(ctl, function, now, optimize, t0, ground)
         self._ctl_solved = self._ctl is not None
         return result
 
@@ -726,11 +711,6 @@ class Reasoner:
             if not finished:
                 handle.cancel()
             result = handle.get()
-            core = (
-                frozenset(abs(lit) for lit in handle.core())
-                if result.unsatisfiable
-                else frozenset()
-            )
         conflicts = int(ctl.statistics["solving"]["solvers"]["conflicts"])
         if not finished:
             status: Status = "timeout-model" if found else "timeout"
@@ -753,7 +733,7 @@ class Reasoner:
                     function, now, time.perf_counter() - t0, status, ground, conflicts, prepare
                 )
             )
-        return _Result(status, symbols, cost, core)
+        return _Result(status, symbols, cost)
 
     @property
     def stop_reason(self) -> str:
@@ -776,11 +756,11 @@ class Reasoner:
     def consistent(self, now: int) -> bool | None:
         """Whether the history is explained by the accepted explanation; ``None`` on timeout.
 
-        When :meth:`plan_holds` just failed at ``now`` without needing the plan to
-        fail, the answer is known without a call.
+        When :meth:`plan_holds` just checked the history at ``now`` (and found it
+        consistent or not), the answer is known without a call.
         """
-        if self._inconsistent == (self._version, now):
-            return False
+        if self._located is not None and self._located[0][:2] == (self._version, now):
+            return self._located[1].has_model
         r = self._solve("unexpected", now, self._externals(now), optimize=False)
         if r.stopped:
             return None
@@ -791,91 +771,137 @@ class Reasoner:
         return r.has_model
 
     def plan_holds(self, now: int, path: Mapping[int, Point], goal_step: int | None) -> bool | None:
-        """Whether the history has a model in which the agent flies ``path`` (step -> location)
-        and, when ``goal_step`` is given, the base has every picture by then.
+        """Whether the history has a model from whose state at ``now`` the agent can fly
+        ``path`` (step -> location) and, when ``goal_step`` is given, the base then has
+        every picture by that step.
 
         ``True`` implies :meth:`consistent`; ``False`` means that the history is
-        inconsistent or that the current plan no longer works in any model of it
-        (``None`` on timeout). This is the agent's check at every ordinary step:
-        one call, which also settles ``goal_achieved`` when it finds a picture
-        missing at ``now``.
+        inconsistent or that the current plan no longer works from the state the
+        agent believes the world is in (``None`` when a budget stopped a call). This
+        is the agent's check at every ordinary step, in two calls: the history up to
+        now, located as :meth:`compute_plan` locates it (the others moved only
+        where the observations force them to), then the plan ahead of now on
+        replan.lp, with every move fixed (:meth:`_plan_check`). The first also
+        settles ``goal_achieved`` when it finds a picture missing at ``now``. Most
+        steps need neither: the model of the last check or plan answers them
+        (:meth:`_witnesses`).
         """
+        self.ensure(max(path, default=now))
         if goal_step is not None:
             self.ensure(goal_step)
-        assumptions = [
-            (
-                clingo.Function(
-                    "h", [clingo.Function("at", [name_term(self.uav), point_term(p)]), _num(s)]
-                ),
-                True,
-            )
-            for s, p in sorted(path.items())
-            if now < s <= self.bound
-        ]
-        if goal_step is not None and now <= goal_step <= self.bound:
-            assumptions.append((clingo.Function("unfinished", [_num(goal_step)]), False))
-        if self._witnesses(now, assumptions):
+        if self._witnesses(now, path, goal_step):
             self.witnessed += 1
             return True
-        r = self._solve(
-            "unexpected",
-            now,
-            self._externals(now, ahead=True),
-            optimize=False,
-            assumptions=assumptions,
-        )
-        if r.stopped:
+        located = self._locate(now, "unexpected", custody=False)
+        if located.stopped:
             return None
+        if not located.has_model:
+            return False
+        return self._plan_check(now, located.symbols, path, goal_step)
+
+    def _locate(self, now: int, function: str, custody: bool = True) -> _Result:
+        """A model of the history in which the others moved only where the observations
+        force them to, showing the state at ``now``: once per step and version.
+
+        ``custody``: on the unreliable network, the agent keeps custody of its
+        pictures (transfer.lp), as compute_plan assumes; the reality check does not,
+        and judges what it observes by the paper's domain.
+        """
+        custody = custody and _lossy(self.mission)
+        key = (self._version, now, custody)
+        if self._located is not None and self._located[0] == key:
+            return self._located[1]
+        want = self._externals(now, locating=True, custody=custody)
+        r = self._solve(function, now, want, optimize=False)
+        if not r.stopped:
+            self._located = (key, r)
         if r.has_model:
             self._counter_model = clingo.Function("unfinished", [_num(now)]) in r.symbols
             self._counter_step = now
-            self._witness = (self._version, self.bound, frozenset(r.symbols))
-        elif self._history_alone(r, assumptions):
-            self._inconsistent = (self._version, now)
+        return r
+
+    def _plan_check(
+        self,
+        now: int,
+        located: Sequence[clingo.Symbol],
+        path: Mapping[int, Point],
+        goal_step: int | None,
+    ) -> bool | None:
+        """Whether ``path`` (and ``goal_step``) works from the state at ``now`` of the
+        located model: replan.lp with the plan's moves as facts (``checking``).
+
+        Every UAV then stands at one location at each step, so the program is small
+        and its solve propagation alone. On the unreliable network the check is not
+        pessimistic about long links (a new plan is): it judges the plan by the
+        paper's domain, as the history does. Its model, continued from ``now``,
+        becomes the witness of the next reality checks, as a new plan's model does.
+        """
+        t0 = time.perf_counter()
+        end = max(now + 1, max(path, default=now), goal_step if goal_step is not None else now)
+        end = min(end, self.horizon)
+        lines = [self._replan_instance(now, located, pessimistic=False), "checking.\n"]
+        if goal_step is not None and goal_step >= now:
+            lines.append(_fact("goal_by", _num(goal_step - now)) + "\n")
+        me = name_term(self.uav)
+        where = next(
+            symbol_point(sym.arguments[0].arguments[1])
+            for sym in located
+            if sym.match("h", 2)
+            and sym.arguments[1] == _num(now)
+            and sym.arguments[0].match("at", 2)
+            and sym.arguments[0].arguments[0] == me
+        )
+        for s in range(now, end):
+            nxt = path.get(s + 1, where)
+            if nxt != where:
+                lines.append(_fact("planned_move", me, point_term(nxt), _num(s - now)) + "\n")
+            where = nxt
+        ctl = clingo.Control([*_OPTIONS, f"--seed={self.seed}"])
+        ctl.add("base", [], "".join(lines))
+        for module in self._replan_modules:
+            ctl.load(str(module))
+        ctl.ground([("base", []), ("check", [_num(0)]), *_steps(1, end - now)])
+        self.work += (end - now + 1) * self._cell
+        r = self._run(ctl, "plan_check", now, False, t0, time.perf_counter() - t0)
+        if r.stopped:
+            return None
+        if r.has_model:
+            self._witness = (self._version, end, _from_now(r.symbols, now))
         return r.has_model
 
-    def _history_alone(
-        self, result: _Result, assumptions: Sequence[tuple[clingo.Symbol, bool]]
-    ) -> bool:
-        """Whether an unsat ``result`` of :meth:`plan_holds` needed none of its assumptions
-        (the plan's locations and its goal): the history itself is then inconsistent.
+    def _witnesses(self, now: int, path: Mapping[int, Point], goal_step: int | None) -> bool:
+        """Whether the last model of a reality check or a new plan still answers this one.
 
-        The solver's unsat core names the assumptions its last conflict used; when
-        none is the plan's, the externals alone (the history, the accepted
-        explanation) have no model, which is what :meth:`consistent` would find.
-        """
-        if self._ctl is None or result.status != "unsat":
-            return False
-        atoms = self._ctl.symbolic_atoms
-        planned = set()
-        for sym, _ in assumptions:
-            atom = atoms[sym]
-            if atom is None:
-                return False  # an assumption on an atom the program lacks: no conclusion
-            planned.add(atom.literal)
-        return not planned & result.core
-
-    def _witnesses(self, now: int, assumptions: Sequence[tuple[clingo.Symbol, bool]]) -> bool:
-        """Whether the last model of :meth:`plan_holds` is still a model of the history.
-
-        It is when nothing but history was added since (same program, same
+        It does when nothing but history was added since (same program, same
         externals), the agent flew the plan that model assumed (so its own
-        executed move is the model's), the plan and goal asked now are part of
-        what it assumed, and it predicted every literal observed at ``now``: every
-        constraint of the new history parts then holds in it. Most steps of a
-        mission go as planned, so this saves the solver call of most reality checks.
+        executed move is the model's), the plan and goal asked now are the ones it
+        assumed, and it predicted every literal observed at ``now``: the history up
+        to now then has a model (the old one, whose steps up to now are the
+        observed ones), and the plan works from its state. Most steps of a mission
+        go as planned, so this saves the solver calls of most reality checks.
 
-        After a new plan the witness is the plan's own model: the located model of
-        the history up to the step planned from, continued by replan.lp's model of
-        the plan, which is a model of the history program on the ideal network
-        (same domain, the others as the mission plan or the explanation says; on
-        the unreliable network replan.lp is more pessimistic than the history).
+        The model is replan.lp's (of the last new plan or plan check), continued
+        from the located model of the history at the step it started from: a
+        model of the history program up to any of its steps (same domain, the
+        others as the mission plan or the explanation says). On the unreliable
+        network a new plan's model is not (replan.lp is more pessimistic than the
+        history there), so only a plan check's is kept.
         """
         shown = self._witness_upto(now)
-        if shown is None or now not in self._literals:
+        if shown is None or now not in self._literals or self._witness is None:
             return False
-        if any((sym in shown) != value for sym, value in assumptions):
-            return False
+        extent = self._witness[1]
+        me = name_term(self.uav)
+        for s, p in path.items():
+            if s <= now:
+                continue
+            at = clingo.Function("h", [clingo.Function("at", [me, point_term(p)]), _num(s)])
+            if s > extent or at not in shown:
+                return False
+        if goal_step is not None and now <= goal_step:
+            unfinished = clingo.Function("unfinished", [_num(goal_step)])
+            if goal_step > extent or unfinished in shown:
+                return False
         step = _num(now)
         for fluent, value in self._literals[now]:
             if (clingo.Function("h", [fluent_symbol(fluent), step]) in shown) != value:
@@ -976,7 +1002,8 @@ class Reasoner:
         Two calls. ``locate`` finds a model of the history (with the accepted
         explanation) in which the UAVs that moved unpredictably move only where
         the observations force them to (agent.lp's domain heuristic), and reads
-        the state at ``now`` from it. ``compute_plan`` then optimizes, in
+        the state at ``now`` from it (the reality check's model, when it was made
+        at this step with the same explanation). ``compute_plan`` then optimizes, in
         a program of its own (``asp/replan.lp``) that starts from that state, the
         objectives of the agent's plan; core-guided optimization proves their
         bounds quickly. The others follow the plan they told or the mission plan,
@@ -986,7 +1013,7 @@ class Reasoner:
         as many pictures as it can. When the tie-break, the fewest moves, takes too
         long to prove in the same call, the plan is made again in two (:meth:`_plan`).
         """
-        located = self._solve("locate", now, self._externals(now, locating=True), optimize=False)
+        located = self._locate(now, "locate")  # or the reality check's, at this step
         if not located.has_model:
             return None
         instance = self._replan_instance(now, located.symbols)
@@ -1118,12 +1145,16 @@ class Reasoner:
         """compute_plan's ``stop_at``: a model of replan.lp that leaves a picture out."""
         return not _delivers_all(symbols, self.mission)
 
-    def _replan_instance(self, now: int, model: Sequence[clingo.Symbol]) -> str:
+    def _replan_instance(
+        self, now: int, model: Sequence[clingo.Symbol], pessimistic: bool = True
+    ) -> str:
         """The facts of ``replan.lp``: the static mission and the state at ``now`` in ``model``.
 
         The others' moves ahead are the rest of the plan each told (plan sharing) or
         of the mission plan, except for a UAV that the accepted explanation says
-        aborted or moves unpredictably since: it stays.
+        aborted or moves unpredictably since: it stays. ``pessimistic``: on the
+        unreliable network, long links are expected to lose the agent's pictures
+        (``lossy_spot``, transfer.lp); a new plan is made so, and checked without.
         """
         stays = set()
         for e, s in self._accepted:
@@ -1149,5 +1180,6 @@ class Reasoner:
         for a, b in sorted(self.blocked_pairs):
             lines.append(_fact("blocked", point_term(a), point_term(b)))
             lines.append(_fact("blocked", point_term(b), point_term(a)))
-        lines.extend(self._lossy_facts)
+        if pessimistic:
+            lines.extend(self._lossy_facts)
         return "\n".join(lines) + "\n"

@@ -41,6 +41,7 @@ __all__ = [
 
 CALL_NAMES = {
     "unexpected": "reality check",
+    "plan_check": "plan check",
     "expect": "expectation check",
     "explain": "explanation",
     "date": "explanation's dating",

@@ -10,27 +10,33 @@
 %                         agent expects of V until V tells it a plan of its own);
 %   horizon(H)            the mission's last step;
 %   sharing               the agents tell each other their plans (plan sharing).
-% Per step, in program parts grounded as the history grows:
-%   observed(s)   obs(F,true|false,s) facts: what the UAV observed at step s;
-%   did(s)        hpd(move(U,M),s): the move the UAV attempted during s.
+%
+% The program is the history and nothing after it: reasoning.py grounds
+% step(t) and check(t) when the agent observes step t, after the facts of
+% what it did before, so the program ends at now. Per step, as the history
+% grows:
+%   hpd(move(U,M),s)  the move the UAV attempted during s (a fact part of its
+%                     own, ground before step(s+1): the agent's own moves in
+%                     the history are no choice);
+%   observed(s)       obs(F,true|false,s) facts: what the UAV observed at s.
+% Nothing after now is ground, so no call searches a future that changes
+% nothing about the history: the plans, and the reality check of the current
+% plan ahead of now, run on replan.lp, which starts from the state at now that
+% a model of this program gives.
 %
 % Every call of the reasoning functions on the history uses the same ground
 % program; the externals below select what it computes (see reasoning.py):
 %   explaining(S)  exogenous actions at step S may be hypothesized (explain);
 %   accepted(E,S)  the agent's current explanation: E occurred at S;
 %   goal_check(S)  look for a model in which the base lacks a picture at S;
-%   locating       compute_plan's first call: a model in which the others
-%                  move only where the observations force it (a domain
-%                  heuristic), whose state at now(S) is read back;
+%   locating       the reality check and compute_plan: a model in which the
+%                  others move only where the observations force it (a
+%                  domain heuristic), whose state at now(S) is read back;
 %   now(S)         S is the current step (the believed state is shown);
-%   still(S)       S is now or later, in every call but plan_holds: the
-%                  agent makes no move then (see step(t));
 %   dating         explain's second call: the events of the explanation
 %                  found are fixed (pinned(E)), only their dates are chosen;
 %   told(V,S), told_from(V,S), told_move(V,M,S)   the plans partners told
 %                  (plan sharing, see step(t)).
-% compute_plan itself runs on a program of its own, replan.lp, which starts
-% from that state.
 
 #program base.
 
@@ -142,40 +148,31 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 :- o(unpredictable(V),t-1), wild(V,t-2).
 
 % ---------------------------------------------------------------------------
-% The agent's own moves: attempted moves are read from the history (did(s));
-% the future ones are free here (plan_holds assumes the current plan's;
-% compute_plan chooses new ones in replan.lp).
-{ o(move(U,M),t-1) : move_ok(U,M,t-1) } 1 :- me(U).
+% The agent's own moves (the paper's hpd): the move it attempted during t-1
+% happened, unless the pair it tried turned out to be blocked (then it stayed,
+% which its next observation shows). A stay is the absence of hpd. The hpd
+% fact is ground before this step, so the agent stands at one location (two
+% while a block may be hypothesized) at each step of its history: no choice.
+o(move(U,M),t-1) :- me(U), hpd(move(U,M),t-1), not blocked_try(t-1).
 
-% still(S) is on for the steps from now on in every call but the reality check
-% of a plan (plan_holds): explain, expect, locate, goal_achieved and the plain
-% consistency check ask about the history up to now only, and nothing after
-% now changes an answer about it (the agent's future moves, and those of a UAV
-% that moves unpredictably, have no effect before they happen). Fixed, the
-% agent stays and such a UAV stays (frozen below), so the steps ahead follow by
-% propagation alone, and the solver no longer searches futures that change
-% nothing (on the bench's mission of 144 locations, the diagnoses need 3.6x
-% fewer conflicts; docs/performance.md).
-#external still(t-1).
-:- still(t-1), me(U), o(move(U,_),t-1).
+% o(block(L,M),S): the pair L -- M became unusable; hypothesized only for the
+% pair that the agent itself tried (others' moves are not observed as tries).
+{ o(block(L,M),t-1) } :- me(U), hpd(move(U,M),t-1), h(at(U,L),t-1), explaining(t-1).
+#external accepted(block(L,M),t-1) : me(U), hpd(move(U,M),t-1), location(L), neighbour(L,M).
+o(block(L,M),t-1) :- accepted(block(L,M),t-1).
+blocked_try(t-1) :- o(block(L,M),t-1).
+#minimize{ 1@9,block(L,M),t : o(block(L,M),t-1), explaining(t-1) }.
 
-% A pair found blocked before (did(S), see below) stays blocked: the same rule
-% as in did(s), for the steps ground after the history part of S was added.
+% A blocked pair stays blocked (no unblock is ever hypothesized: a pair the
+% agent avoids cannot be observed to have reopened), in both directions.
 :- o(block(L,M),S), me(U), o(move(U,M),t-1), h(at(U,L),t-1), S < t-1.
 :- o(block(L,M),S), me(U), o(move(U,L),t-1), h(at(U,M),t-1), S < t-1.
 
-% frozen(S) is on from the current step on (while explaining, only with
-% still(S), after now): a UAV that moved unpredictably is assumed to stay where
-% it is from now on; its moves in the history are what the accepted
-% explanation allows.
-#external frozen(t-1).
-:- frozen(t-1), wild_move(V,t-1).
-
-% compute_plan's locating call (reasoning.py runs it with clingo's domain
-% heuristic): the solver decides first that the others did not move, so a UAV
-% that moved unpredictably moves in the model found only where the
-% observations force it, and stays where it was last seen otherwise. The state
-% at now is read from that first model. (Proving the fewest such moves with a
+% The locating call (reasoning.py runs it with clingo's domain heuristic, for
+% the reality check and for compute_plan): the solver decides first that the
+% others did not move, so a UAV that moved unpredictably moves in the model
+% found only where the observations force it, and stays where it was last seen
+% otherwise. The state at now is read from that first model. (Proving the fewest such moves with a
 % #minimize took minutes on 144 locations with three unpredictable UAVs, for
 % positions no observation tells apart.)
 #heuristic o(move(V,M),t-1) : move_ok(V,M,t-1), other(V), locating. [1,false]
@@ -189,9 +186,9 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 #show h(has(B,T),t) : h(has(B,T),t), base(B).
 #show h(down(U),t) : h(down(U),t), me(U).
 
-% The believed state at now (now(S) is on only in compute_plan's locating
-% call): what every node holds and which nodes are down, read back by
-% reasoning.py as the start of replan.lp (with the UAVs' locations above).
+% The believed state at now (now(S) is on only in the locating call): what
+% every node holds and which nodes are down, read back by reasoning.py as the
+% start of replan.lp (with the UAVs' locations above).
 #external now(t).
 #show believed(has(N,T)) : h(has(N,T),t), now(t).
 #show believed(down(N)) : h(down(N),t), now(t).
@@ -237,26 +234,3 @@ wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 #external heed(s).
 :- obs(F,true,s), not h(F,s), heed(s).
 :- obs(F,false,s), h(F,s), heed(s).
-
-#program did(s).
-
-% The agent's executed action (the paper's hpd): its move during s happened,
-% unless the pair it tried turned out to be blocked (then it stayed, which
-% its next observation shows). A stay is the absence of hpd.
-:- me(U), o(move(U,M),s), not hpd(move(U,M),s).
-:- me(U), hpd(move(U,M),s), not o(move(U,M),s), not blocked_try(s).
-blocked_try(s) :- o(block(L,M),s).
-:- blocked_try(s), me(U), o(move(U,_),s).
-
-% o(block(L,M),S): the pair L -- M became unusable; hypothesized only for the
-% pair that the agent itself tried (others' moves are not observed as tries).
-{ o(block(L,M),s) } :- me(U), hpd(move(U,M),s), h(at(U,L),s), explaining(s).
-#external accepted(block(L,M),s) : me(U), hpd(move(U,M),s), location(L), neighbour(L,M).
-o(block(L,M),s) :- accepted(block(L,M),s).
-#minimize{ 1@9,block(L,M),s : o(block(L,M),s), explaining(s) }.
-
-% A blocked pair stays blocked (no unblock is ever hypothesized: a pair the
-% agent avoids cannot be observed to have reopened), in both directions. These
-% cover the steps ground before s; step(t) repeats them for steps ground later.
-:- o(block(L,M),s), me(U), o(move(U,M),S), h(at(U,L),S), S > s.
-:- o(block(L,M),s), me(U), o(move(U,L),S), h(at(U,M),S), S > s.

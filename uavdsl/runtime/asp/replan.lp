@@ -1,6 +1,7 @@
 % replan.lp -- compute_plan (spec section 6): the agent's own moves from now
 % on, planned from the state it believes the world is in now, on top of the
 % planner's domain modules motion.lp, network.lp, pictures.lp and aware.lp.
+% The reality check of the current plan runs on it too (checking, below).
 %
 % Why a program of its own: the history program (agent.lp) holds every UAV at
 % every step since 0, and while explaining, any UAV may be anywhere. Planning
@@ -27,7 +28,12 @@
 %                         unpredictably since (it stays);
 %   blocked(L,M)          a neighbour pair the accepted explanation blocked
 %                         (o(block(L,M),S)), in both directions;
-%   lossy_network, lossy_spot(L)   as in transfer.lp.
+%   lossy_network, lossy_spot(L)   as in transfer.lp;
+%   checking              the reality check of the agent's current plan: its
+%                         moves are planned_move(U,M,S) facts as the others'
+%                         are, not a choice;
+%   goal_by(S)            with checking, the step from now by which the plan
+%                         promised the base every picture.
 % Ground with base, then step(t) and check(t) for t = 1, 2, ...; last(t)
 % marks the last step ground (reasoning.py grounds further when no plan
 % delivers every picture within the steps ground so far).
@@ -39,6 +45,8 @@
 #defined blocked/2.
 #defined lossy_network/0.
 #defined lossy_spot/1.
+#defined checking/0.
+#defined goal_by/1.
 
 #show.
 #show received/2.
@@ -71,16 +79,22 @@ withheld(N,T,0) :- node(N), target(T), not believed(has(N,T)).
 
 #program step(t).
 
-% The others: o(move(V,M),S) as the mission plan says, from now on.
+% The others: o(move(V,M),S) as the mission plan says, from now on (and,
+% while checking, the agent as its plan says).
 o(move(V,M),t-1) :- planned_move(V,M,t-1).
 
 % The agent: at most one move per step, to a neighbour, never across a pair
 % found blocked (the future the explanation predicts: a blocked pair stays
-% blocked).
-{ o(move(U,M),t-1) : move_ok(U,M,t-1) } 1 :- me(U).
+% blocked). While checking, no choice is ground at all: every UAV stands at
+% one location at each step, and the check is propagation alone.
+{ o(move(U,M),t-1) : move_ok(U,M,t-1) } 1 :- me(U), not checking.
 :- me(U), o(move(U,M),t-1), h(at(U,L),t-1), blocked(L,M).
 
 #program check(t).
+
+% The reality check of a plan (Reasoner.plan_holds): every picture at the base
+% by the step the plan promised.
+:- checking, goal_by(t), unfinished(t).
 
 % What the plan predicts the agent will observe, as agent.lp shows it: the
 % agent's own locations are its plan, and on the ideal network the model is one
