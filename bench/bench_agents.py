@@ -40,9 +40,10 @@ mission of it) and closes with the runs under 10 s per size; ``--sizes`` picks s
                                  [--histories [--seeds 7,8,...] [--sizes L,...]]
 
 ``--histories`` instead builds, for every size of ``GRID`` (``--seeds``, ``--sizes``
-as for ``--uavs``), the first UAV's history program as the simulation does at step
-0, plans shared and not: its solver variables and rules, the seconds to ground it
-and to prepare and run its first solve. Those are what every call on it pays for.
+as for ``--uavs``), the first UAV's history program once it holds every step of the
+mission plan (flown on a world without events), plans shared and not: its solver
+variables and rules, the seconds to ground it and to run one consistency check at
+its last step. Those are what every call on a long history pays for.
 
 ``--quick`` runs only the first scale instance. ``--jobs`` is how many agents
 reason at the same time (default: one per core); the first scale instance also
@@ -78,6 +79,7 @@ from uavdsl.runtime.agent import Agent, brief  # noqa: E402
 from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET, MOVES_BUDGET  # noqa: E402
 from uavdsl.runtime.report import SimulationReport  # noqa: E402
 from uavdsl.runtime.simulation import available_cores, simulate  # noqa: E402
+from uavdsl.runtime.truth import GroundTruth  # noqa: E402
 from uavdsl.solve.greedy import greedy_plan  # noqa: E402
 from uavdsl.solve.planner import plan_mission  # noqa: E402
 from uavdsl.world import evaluate  # noqa: E402
@@ -390,34 +392,47 @@ def uav_grid(
 
 def histories(seeds: Sequence[int], sizes: Collection[str] | None) -> None:
     """The first UAV's history program for every size of ``GRID`` (or those in ``sizes``),
-    generated with each of ``seeds``, plans shared and not, as the simulation's agent
-    builds it before step 0 (ground as far as the mission plan needs): its size, the
-    seconds to ground it, and those of its first solve (clasp prepares the whole program
-    there)."""
+    generated with each of ``seeds``, plans shared and not, once it holds every step of
+    the mission plan: the UAVs fly the mission plan on a world without events, and the
+    agent observes and records each step, as the simulation's agent does. Printed: the
+    program's size, the seconds to ground it (step by step), and those of one
+    consistency check at its last step (clasp prepares the whole program there)."""
     rows = []
-    print("mission | seed | plans shared | solver variables | rules | ground s | first solve s")
+    print("mission | seed | plans shared | steps | solver variables | rules | ground s | check s")
     for spec in _family(seeds, sizes):
         mission, plan = scale_mission(spec)
-        briefing = brief(mission, plan, mission.uavs[0])
+        quiet = dataclasses.replace(mission, events=())
+        me = mission.uavs[0]
+        paths = {u: plan.paths.get(u, (mission.position[u],)) for u in mission.uavs}
+        last = max(len(p) for p in paths.values()) - 1
         for shared in (False, True):
-            reasoner = Agent(briefing, share_plans=shared).reasoner
+            reasoner = Agent(brief(mission, plan, me), share_plans=shared).reasoner
+            world = GroundTruth(quiet)
+            for step in range(last):
+                seen = world.observe(me)
+                reasoner.observe(seen)
+                nxt = {u: p[min(step + 1, len(p) - 1)] for u, p in paths.items()}
+                reasoner.record(step, nxt[me] if nxt[me] != seen.at else None)
+                world.advance(nxt)
+            reasoner.observe(world.observe(me))
             t0 = time.perf_counter()
-            reasoner.consistent(0)
-            first = time.perf_counter() - t0
+            reasoner.consistent(last)
+            check = time.perf_counter() - t0
             variables, rules = reasoner.history_size()
             row = {
                 "mission": spec.label,
                 "seed": spec.seed,
                 "share_plans": shared,
+                "steps": last,
                 "variables": variables,
                 "rules": rules,
                 "ground_s": round(reasoner.ground_seconds, 3),
-                "first_solve_s": round(first, 3),
+                "check_s": round(check, 3),
             }
             rows.append(row)
             print(
-                f"{spec.label} | {spec.seed} | {'yes' if shared else 'no'} | {variables} | "
-                f"{rules} | {row['ground_s']:.2f} | {first:.2f}",
+                f"{spec.label} | {spec.seed} | {'yes' if shared else 'no'} | {last} | "
+                f"{variables} | {rules} | {row['ground_s']:.2f} | {check:.2f}",
                 flush=True,
             )
     out = ROOT / "bench" / "results" / "agent-histories.json"
