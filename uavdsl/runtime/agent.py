@@ -355,7 +355,9 @@ class Agent:
                     f"{first}'s plan crosses its own: it keeps it a step while {first} replans"
                 )
             elif consistent:
-                notes.append("the plan no longer reaches the goal from the state it believes in")
+                notes.append(
+                    "the plan no longer reaches the goal from the state it believes the world is in"
+                )
             else:
                 unexpected = tuple(literal_text(lit, n) for lit in r.expected(n, literals))
                 first = len(r.calls)

@@ -391,9 +391,10 @@ class Reasoner:
         self._symbols: dict[Hypothesis, tuple[clingo.Symbol, int]] = {}
         self._counter_step = -1
         self._counter_model = False
-        self._located: tuple[tuple[int, int, bool], _Result] | None = None
-        """((version, step, custody), model) of the last locating call: :meth:`plan_holds`
-        and :meth:`compute_plan` at the same step and version share it."""
+        self._located: tuple[tuple[int, int, bool, bool], _Result] | None = None
+        """((version, step, custody, guided), model) of the last locating call: the calls
+        at the same step, version and mode share it (:meth:`consistent` reads the
+        reality check's)."""
         self._told: dict[str, list[ToldPlan]] = {}
         """The plans heard from each partner, in the order it made them (the order they are
         heard in). Each holds until the next one starts."""
@@ -635,10 +636,12 @@ class Reasoner:
         now: int,
         want: dict[clingo.Symbol, bool],
         optimize: bool,
+        guided: bool = True,
     ) -> _Result:
         """Switch the externals to ``want`` and solve within the function's conflict budget.
 
         The wall-clock limit (``time_limit``) is only the safety net behind the budget.
+        ``guided``: a locating call uses agent.lp's domain heuristic.
         """
         t0 = time.perf_counter()
         self.work += (self.bound + 1) * self._cell
@@ -657,7 +660,7 @@ class Reasoner:
                 ctl.assign_external(sym, True)
             ground = time.perf_counter() - t0
         # agent.lp's #heuristic serves the locating calls only.
-        heuristic = "Domain" if want.get(_LOCATING) else _default_heuristic()
+        heuristic = "Domain" if guided and want.get(_LOCATING) else _default_heuristic()
         ctl.configuration.solver.heuristic = heuristic  # type: ignore[union-attr]
         result = self._run(ctl, function, now, optimize, t0, ground)
         self._ctl_solved = self._ctl is not None
@@ -778,13 +781,18 @@ class Reasoner:
         ``True`` implies :meth:`consistent`; ``False`` means that the history is
         inconsistent or that the current plan no longer works from the state the
         agent believes the world is in (``None`` when a budget stopped a call). This
-        is the agent's check at every ordinary step, in two calls: the history up to
-        now, located as :meth:`compute_plan` locates it (the others moved only
-        where the observations force them to), then the plan ahead of now on
-        replan.lp, with every move fixed (:meth:`_plan_check`). The first also
-        settles ``goal_achieved`` when it finds a picture missing at ``now``. Most
-        steps need neither: the model of the last check or plan answers them
-        (:meth:`_witnesses`).
+        is the agent's check at every ordinary step, in two calls: a model of the
+        history up to now, which shows the state at now, then the plan ahead of
+        now on replan.lp from that state, with every move fixed
+        (:meth:`_plan_check`). The first also settles ``goal_achieved`` when it
+        finds a picture missing at ``now``. Most steps need neither: the model of
+        the last check or plan answers them (:meth:`_witnesses`).
+
+        The first call does not use compute_plan's domain heuristic (the others
+        move only where the observations force them to): on a history with
+        several UAVs explained as unpredictable, that heuristic once needed the
+        whole conflict budget to find a model that the default one finds at
+        once (docs/performance.md). compute_plan locates again, with it.
         """
         self.ensure(max(path, default=now))
         if goal_step is not None:
@@ -792,27 +800,31 @@ class Reasoner:
         if self._witnesses(now, path, goal_step):
             self.witnessed += 1
             return True
-        located = self._locate(now, "unexpected", custody=False)
+        located = self._locate(now, "unexpected", custody=False, guided=False)
         if located.stopped:
             return None
         if not located.has_model:
             return False
         return self._plan_check(now, located.symbols, path, goal_step)
 
-    def _locate(self, now: int, function: str, custody: bool = True) -> _Result:
-        """A model of the history in which the others moved only where the observations
-        force them to, showing the state at ``now``: once per step and version.
+    def _locate(
+        self, now: int, function: str, custody: bool = True, guided: bool = True
+    ) -> _Result:
+        """A model of the history showing the state at ``now``: once per step, version
+        and mode.
 
+        ``guided``: with agent.lp's domain heuristic, the others moved only where
+        the observations force them to (compute_plan's locating call).
         ``custody``: on the unreliable network, the agent keeps custody of its
         pictures (transfer.lp), as compute_plan assumes; the reality check does not,
         and judges what it observes by the paper's domain.
         """
         custody = custody and _lossy(self.mission)
-        key = (self._version, now, custody)
+        key = (self._version, now, custody, guided)
         if self._located is not None and self._located[0] == key:
             return self._located[1]
         want = self._externals(now, locating=True, custody=custody)
-        r = self._solve(function, now, want, optimize=False)
+        r = self._solve(function, now, want, optimize=False, guided=guided)
         if not r.stopped:
             self._located = (key, r)
         if r.has_model:
@@ -1002,8 +1014,7 @@ class Reasoner:
         Two calls. ``locate`` finds a model of the history (with the accepted
         explanation) in which the UAVs that moved unpredictably move only where
         the observations force them to (agent.lp's domain heuristic), and reads
-        the state at ``now`` from it (the reality check's model, when it was made
-        at this step with the same explanation). ``compute_plan`` then optimizes, in
+        the state at ``now`` from it. ``compute_plan`` then optimizes, in
         a program of its own (``asp/replan.lp``) that starts from that state, the
         objectives of the agent's plan; core-guided optimization proves their
         bounds quickly. The others follow the plan they told or the mission plan,
@@ -1013,7 +1024,7 @@ class Reasoner:
         as many pictures as it can. When the tie-break, the fewest moves, takes too
         long to prove in the same call, the plan is made again in two (:meth:`_plan`).
         """
-        located = self._locate(now, "locate")  # or the reality check's, at this step
+        located = self._locate(now, "locate")
         if not located.has_model:
             return None
         instance = self._replan_instance(now, located.symbols)

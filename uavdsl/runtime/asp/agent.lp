@@ -29,9 +29,9 @@
 %   explaining(S)  exogenous actions at step S may be hypothesized (explain);
 %   accepted(E,S)  the agent's current explanation: E occurred at S;
 %   goal_check(S)  look for a model in which the base lacks a picture at S;
-%   locating       the reality check and compute_plan: a model in which the
-%                  others move only where the observations force it (a
-%                  domain heuristic), whose state at now(S) is read back;
+%   locating       a model whose state at now(S) is read back: the reality
+%                  check's, and compute_plan's, in which the others move
+%                  only where the observations force it (a domain heuristic);
 %   now(S)         S is the current step (the believed state is shown);
 %   dating         explain's second call: the events of the explanation
 %                  found are fixed (pinned(E)), only their dates are chosen;
@@ -168,13 +168,15 @@ blocked_try(t-1) :- o(block(L,M),t-1).
 :- o(block(L,M),S), me(U), o(move(U,M),t-1), h(at(U,L),t-1), S < t-1.
 :- o(block(L,M),S), me(U), o(move(U,L),t-1), h(at(U,M),t-1), S < t-1.
 
-% The locating call (reasoning.py runs it with clingo's domain heuristic, for
-% the reality check and for compute_plan): the solver decides first that the
-% others did not move, so a UAV that moved unpredictably moves in the model
+% compute_plan's locating call (reasoning.py runs it with clingo's domain
+% heuristic; the reality check's does without): the solver decides first that
+% the others did not move, so a UAV that moved unpredictably moves in the model
 % found only where the observations force it, and stays where it was last seen
-% otherwise. The state at now is read from that first model. (Proving the fewest such moves with a
-% #minimize took minutes on 144 locations with three unpredictable UAVs, for
-% positions no observation tells apart.)
+% otherwise. The state at now is read from that first model. (Proving the
+% fewest such moves with a #minimize took minutes on 144 locations with three
+% unpredictable UAVs, for positions no observation tells apart. On the
+% reality check, which runs far more often, the heuristic once spent the whole
+% conflict budget where the default heuristic finds a model at once.)
 #heuristic o(move(V,M),t-1) : move_ok(V,M,t-1), other(V), locating. [1,false]
 
 #program check(t).
