@@ -253,7 +253,7 @@ def test_a_plan_is_checked_ahead_of_now_from_the_state_now_and_the_goal_it_promi
 def test_the_history_is_ground_only_up_to_now_and_a_plan_looks_further():
     m = _line_mission()
     path = tuple((x, 0) for x in range(7))
-    r = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path}, bound=0)
+    r = Reasoner(brief(m, _plan(m, {"u1": path}, 6), "u1").mission, "u1", {"u1": path}, furthest=0)
     world = GroundTruth(m)
     r.observe(world.observe("u1"))
     outcome = r.compute_plan(0)
@@ -273,7 +273,7 @@ def test_the_history_reports_its_program_size_which_grows_with_the_steps_ground(
     m = _line_mission()
     path = tuple((x, 0) for x in range(7))
     agent_mission = brief(m, _plan(m, {"u1": path}, 6), "u1").mission
-    r = Reasoner(agent_mission, "u1", {"u1": path}, bound=0)
+    r = Reasoner(agent_mission, "u1", {"u1": path}, furthest=0)
     r.observe(GroundTruth(m).observe("u1"))
     # Asked before any call, it reads nothing: clingo's statistics read that early
     # would stay empty after the first call.
@@ -299,7 +299,7 @@ def test_the_history_reports_its_program_size_which_grows_with_the_steps_ground(
 def test_a_first_plan_program_too_short_for_the_goal_stops_at_its_first_model():
     m = _line_mission(length=10, horizon=20)
     path = tuple((x, 0) for x in range(10))
-    r = Reasoner(brief(m, _plan(m, {"u1": path}, 9), "u1").mission, "u1", {"u1": path}, bound=0)
+    r = Reasoner(brief(m, _plan(m, {"u1": path}, 9), "u1").mission, "u1", {"u1": path}, furthest=0)
     r.observe(GroundTruth(m).observe("u1"))
     outcome = r.compute_plan(0)
     # The first program holds 6 steps and t1's picture needs 12 (9 out, 3 back into

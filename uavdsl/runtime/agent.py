@@ -244,7 +244,7 @@ class Agent:
             time_limit=time_limit,
             seed=seed,
             reuse=reuse,
-            bound=_furthest(briefing),
+            furthest=_furthest(briefing),
             conflicts=conflicts,
             share_plans=share_plans,
         )

@@ -343,7 +343,7 @@ class Reasoner:
         time_limit: float = SAFETY_NET_SECONDS,
         seed: int = 0,
         reuse: bool = True,
-        bound: int | None = None,
+        furthest: int | None = None,
         conflicts: int = CONFLICT_BUDGET,
         share_plans: bool = False,
     ) -> None:
@@ -356,12 +356,12 @@ class Reasoner:
         self.seed = seed
         self.reuse = reuse
         self.horizon = mission.horizon
-        needed = self.horizon if bound is None else bound
+        needed = self.horizon if furthest is None else furthest
         self.bound = 0
         """The history program's last step ground so far: the last step observed."""
         self.plan_bound = max(1, min(needed + _PLAN_MARGIN, self.horizon))
-        """The last step a new plan's first program holds: ``bound`` (the furthest step
-        the agent expects to need, e.g. the mission plan's length) plus a margin;
+        """The last step a new plan's first program holds: ``furthest`` (the furthest
+        step the agent expects to need, e.g. the mission plan's length) plus a margin;
         :meth:`ensure` extends it."""
         self.lookahead = lookahead(mission)
         """How far beyond ``now`` a plan may look: never further than the horizon."""
@@ -405,7 +405,8 @@ class Reasoner:
         (version, the last step it covers, its shown atoms)."""
         self._version = 0
         """Bumped whenever the program or its externals change other than by new history
-        or new steps ahead (a model that covers those steps is a model of them)."""
+        (steps, observations, moves: a model of the history before them that predicted
+        them is a model of the history after them)."""
         self.witnessed = 0
         """Reality checks answered by the last model, without a solver call."""
         self._base_seen = -1
