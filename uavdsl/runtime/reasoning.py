@@ -856,25 +856,13 @@ class Reasoner:
         if goal_step is not None and goal_step >= now:
             lines.append(_fact("goal_by", _num(goal_step - now)) + "\n")
         me = name_term(self.uav)
-        where = next(
-            symbol_point(sym.arguments[0].arguments[1])
-            for sym in located
-            if sym.match("h", 2)
-            and sym.arguments[1] == _num(now)
-            and sym.arguments[0].match("at", 2)
-            and sym.arguments[0].arguments[0] == me
-        )
+        where = self._observed_at(now)
         for s in range(now, end):
             nxt = path.get(s + 1, where)
             if nxt != where:
                 lines.append(_fact("planned_move", me, point_term(nxt), _num(s - now)) + "\n")
             where = nxt
-        ctl = clingo.Control([*_OPTIONS, f"--seed={self.seed}"])
-        ctl.add("base", [], "".join(lines))
-        for module in self._replan_modules:
-            ctl.load(str(module))
-        ctl.ground([("base", []), ("check", [_num(0)]), *_steps(1, end - now)])
-        self.work += (end - now + 1) * self._cell
+        ctl = self._replan_control("".join(lines), end - now)
         r = self._run(ctl, "plan_check", now, False, t0, time.perf_counter() - t0)
         if r.stopped:
             return None
@@ -923,6 +911,12 @@ class Reasoner:
         self._counter_step = now
         return True
 
+    def _observed_at(self, step: int) -> Point:
+        """Where the agent observed itself at ``step`` (every observation says)."""
+        return next(
+            f[2] for f, v in self._literals[step] if v and f[0] == "at" and f[1] == self.uav
+        )
+
     def _witness_upto(self, now: int) -> frozenset[clingo.Symbol] | None:
         """The last model's shown atoms when it is a model of the history up to ``now``
         with the observations of ``now`` set aside, else ``None``.
@@ -935,10 +929,9 @@ class Reasoner:
         if self._witness is None:
             return None
         version, extent, shown = self._witness
-        before = self._literals.get(now - 1)
-        if version != self._version or extent < self.bound or before is None:
+        if version != self._version or extent < self.bound or now - 1 not in self._literals:
             return None
-        was = next(f[2] for f, v in before if v and f[0] == "at" and f[1] == self.uav)
+        was = self._observed_at(now - 1)
         went = self._tried.get(now - 1, was)
         me = name_term(self.uav)
         for where, step in ((was, now - 1), (went, now)):
@@ -1062,6 +1055,16 @@ class Reasoner:
             optimal=r.status == "optimum",
         )
 
+    def _replan_control(self, facts: str, steps: int) -> clingo.Control:
+        """replan.lp on ``facts``, ground for ``steps`` steps from now (its step 0)."""
+        ctl = clingo.Control([*_OPTIONS, f"--seed={self.seed}"])
+        ctl.add("base", [], facts)
+        for module in self._replan_modules:
+            ctl.load(str(module))
+        ctl.ground([("base", []), ("check", [_num(0)]), *_steps(1, steps)])
+        self.work += (steps + 1) * self._cell
+        return ctl
+
     def _plan(self, instance: str, now: int, two_calls: bool) -> tuple[_Result, int]:
         """The best plan of replan.lp on ``instance``, and the steps ahead it covers.
 
@@ -1074,15 +1077,10 @@ class Reasoner:
         (:meth:`_same_deliveries`): the full conflict budget for each call.
         """
         t0 = time.perf_counter()
-        ctl = clingo.Control([*_OPTIONS, f"--seed={self.seed}"])
-        ctl.add("base", [], instance + ("two_calls.\n" if two_calls else ""))
-        for module in self._replan_modules:
-            ctl.load(str(module))
         first = self.plan_bound - now
-        ctl.ground([("base", []), ("check", [_num(0)]), *_steps(1, first)])
+        ctl = self._replan_control(instance + ("two_calls.\n" if two_calls else ""), first)
         last = clingo.Function("last", [_num(first)])
         ctl.assign_external(last, True)
-        self.work += (first + 1) * self._cell
         reach = min(self.horizon, now + self.lookahead)
         further = now + first < reach
         # When the program can still be ground further, a first model that leaves a
