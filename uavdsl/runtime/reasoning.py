@@ -38,7 +38,7 @@ from __future__ import annotations
 
 import functools
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Collection, Mapping, Sequence
 from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
@@ -637,12 +637,12 @@ class Reasoner:
         now: int,
         want: dict[clingo.Symbol, bool],
         optimize: bool,
-        guided: bool = True,
+        guided: bool = False,
     ) -> _Result:
         """Switch the externals to ``want`` and solve within the function's conflict budget.
 
         The wall-clock limit (``time_limit``) is only the safety net behind the budget.
-        ``guided``: a locating call uses agent.lp's domain heuristic.
+        ``guided``: with agent.lp's domain heuristic (compute_plan's locating call).
         """
         t0 = time.perf_counter()
         self.work += (self.bound + 1) * self._cell
@@ -660,8 +660,7 @@ class Reasoner:
             for sym in want:
                 ctl.assign_external(sym, True)
             ground = time.perf_counter() - t0
-        # agent.lp's #heuristic serves the locating calls only.
-        heuristic = "Domain" if guided and want.get(_LOCATING) else _default_heuristic()
+        heuristic = "Domain" if guided else _default_heuristic()
         ctl.configuration.solver.heuristic = heuristic  # type: ignore[union-attr]
         result = self._run(ctl, function, now, optimize, t0, ground)
         self._ctl_solved = self._ctl is not None
@@ -769,9 +768,7 @@ class Reasoner:
         if r.stopped:
             return None
         if r.has_model:
-            # A model in which the base still lacks a picture settles goal_achieved(now).
-            self._counter_model = clingo.Function("unfinished", [_num(now)]) in r.symbols
-            self._counter_step = now
+            self._remember_goal(now, r.symbols)
         return r.has_model
 
     def plan_holds(self, now: int, path: Mapping[int, Point], goal_step: int | None) -> bool | None:
@@ -829,8 +826,7 @@ class Reasoner:
         if not r.stopped:
             self._located = (key, r)
         if r.has_model:
-            self._counter_model = clingo.Function("unfinished", [_num(now)]) in r.symbols
-            self._counter_step = now
+            self._remember_goal(now, r.symbols)
         return r
 
     def _plan_check(
@@ -907,8 +903,7 @@ class Reasoner:
         for fluent, value in self._literals[now]:
             if (clingo.Function("h", [fluent_symbol(fluent), step]) in shown) != value:
                 return False
-        self._counter_model = clingo.Function("unfinished", [step]) in shown
-        self._counter_step = now
+        self._remember_goal(now, shown)
         return True
 
     def _observed_at(self, step: int) -> Point:
@@ -990,6 +985,12 @@ class Reasoner:
         cost = r.cost[0] if r.cost else 0
         unfinished = clingo.Function("unfinished", [_num(now)]) in r.symbols
         return Explanation(hypotheses, cost, r.status == "optimum", unfinished)
+
+    def _remember_goal(self, now: int, shown: Collection[clingo.Symbol]) -> None:
+        """Keep whether a model of the history up to ``now`` lacks a picture at the base
+        then: such a model settles :meth:`goal_achieved` at ``now`` without a call."""
+        self._counter_step = now
+        self._counter_model = clingo.Function("unfinished", [_num(now)]) in shown
 
     def goal_achieved(self, now: int) -> bool:
         """True when the base has every picture at ``now`` in every model of the history.
