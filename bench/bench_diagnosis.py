@@ -17,10 +17,12 @@ tells:
 The conflicts in the run (multi-shot, with the solver's learnt state) and in the
 fresh program differ: the fresh figures compare settings, not the run.
 
-    python bench/bench_diagnosis.py [--locations N] [--limit C] [--strategy S] [--clingo OPTION ...]
+    python bench/bench_diagnosis.py [--locations N] [--seed S] [--sharing on] [--limit C]
+                                    [--strategy S] [--clingo OPTION ...]
 
-Prints a table per function and the calls that needed more than their budget;
-writes bench/results/diagnosis-N.json (only for the agents' own settings).
+``--seed`` and ``--sharing`` choose the run, as for ``bench/bench_replan.py``. Prints
+a table per function and the calls that needed more than their budget; writes
+bench/results/diagnosis-N[-sSEED][-shared].json (only for the agents' own settings).
 """
 
 from __future__ import annotations
@@ -43,8 +45,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
-from bench_agents import BY_LOCATIONS, scale_mission  # noqa: E402
-from bench_replan import replay_options  # noqa: E402
+from bench_replan import replay_options, replayed_run, results_file  # noqa: E402
 
 from uavdsl.runtime import reasoning  # noqa: E402
 from uavdsl.runtime.reasoning import Reasoner  # noqa: E402
@@ -142,11 +143,10 @@ def main() -> None:
     parser.add_argument("--limit", type=int, default=200_000, help="conflicts per replay")
     args = parser.parse_args()
     options = tuple(args.clingo)
-    spec = BY_LOCATIONS[args.locations]
-    mission, plan = scale_mission(spec)
+    spec, mission, plan = replayed_run(args)
     calls: list[Call] = []
     with _captured(calls):
-        simulate(mission, plan, jobs=1)
+        simulate(mission, plan, jobs=1, share_plans=args.sharing == "on")
     rows = [(c, replay(c, args.limit, args.strategy, options)) for c in calls]
     print(f"{spec.label}: {len(rows)} calls, strategy {args.strategy} {' '.join(options)}")
     print(
@@ -194,7 +194,7 @@ def main() -> None:
             for c, r in rows
         ],
     }
-    out = ROOT / "bench" / "results" / f"diagnosis-{args.locations}.json"
+    out = results_file("diagnosis", args)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(doc, indent=2) + "\n")
 

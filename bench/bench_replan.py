@@ -15,17 +15,22 @@ Both must reach the same optimum (the last cost vector); the table gives their
 conflicts (deterministic) and CPU seconds, for all programs and for those that
 needed the lookahead.
 
-    python bench/bench_replan.py [--locations N] [--strategy S] [--clingo OPTION ...]
+    python bench/bench_replan.py [--locations N] [--seed S] [--sharing on]
+                                 [--strategy S] [--clingo OPTION ...]
 
-``--strategy`` replays with another optimization strategy than the agents'
-(``usc,k``), ``--clingo`` adds solver options (``--clingo=--opt-usc-shrink=rgs``):
-to compare them on the programs the agents really build. Writes
-bench/results/replan-N.json (only for the agents' own strategy and options).
+``--seed`` generates the instance with another seed, ``--sharing on`` simulates it
+with plans shared: the run whose programs are replayed. ``--strategy`` replays
+with another optimization strategy than the agents' (``usc,k``), ``--clingo`` adds
+solver options (``--clingo=--opt-usc-shrink=rgs``): to compare them on the
+programs the agents really build. Writes
+bench/results/replan-N[-sSEED][-shared].json (only for the agents' own strategy
+and options).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import time
@@ -42,8 +47,10 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
 from bench_agents import BY_LOCATIONS, scale_mission  # noqa: E402
+from bench_planner import Instance  # noqa: E402
 
 from uavdsl.model import Mission  # noqa: E402
+from uavdsl.plan import Plan  # noqa: E402
 from uavdsl.runtime import reasoning  # noqa: E402
 from uavdsl.runtime.reasoning import Reasoner  # noqa: E402
 from uavdsl.runtime.simulation import simulate  # noqa: E402
@@ -67,8 +74,12 @@ def _captured(into: list[Program]) -> Iterator[None]:
     """Record every replan instance the agents write while the block runs."""
     original = Reasoner._replan_instance
 
-    def capture(self: Reasoner, now: int, model: list[clingo.Symbol]) -> str:
-        facts = original(self, now, model)
+    def capture(
+        self: Reasoner, now: int, model: list[clingo.Symbol], pessimistic: bool = True
+    ) -> str:
+        facts = original(self, now, model, pessimistic)
+        if not pessimistic:
+            return facts  # a plan check's program (Reasoner._plan_check), not a new plan's
         into.append(
             Program(
                 self.uav,
@@ -143,8 +154,23 @@ def replay(
 def replay_options(parser: argparse.ArgumentParser, locations: int) -> None:
     """The options of a bench that replays the agents' programs: which run, which settings."""
     parser.add_argument("--locations", type=int, default=locations, choices=sorted(BY_LOCATIONS))
+    parser.add_argument("--seed", type=int, default=BY_LOCATIONS[locations].seed)
+    parser.add_argument("--sharing", choices=("off", "on"), default="off", help="plans shared")
     parser.add_argument("--strategy", default=reasoning._OPT_STRATEGY)
     parser.add_argument("--clingo", action="append", default=[], metavar="OPTION")
+
+
+def replayed_run(args: argparse.Namespace) -> tuple[Instance, Mission, Plan]:
+    """The scale instance the options name (``--locations``, ``--seed``) and its plan."""
+    spec = dataclasses.replace(BY_LOCATIONS[args.locations], seed=args.seed)
+    return (spec, *scale_mission(spec))
+
+
+def results_file(prefix: str, args: argparse.Namespace) -> Path:
+    """bench/results/PREFIX-N[-sSEED][-shared].json: the run the options name."""
+    seed = "" if args.seed == BY_LOCATIONS[args.locations].seed else f"-s{args.seed}"
+    shared = "-shared" if args.sharing == "on" else ""
+    return ROOT / "bench" / "results" / f"{prefix}-{args.locations}{seed}{shared}.json"
 
 
 def main() -> None:
@@ -152,11 +178,10 @@ def main() -> None:
     replay_options(parser, 100)
     args = parser.parse_args()
     options = tuple(args.clingo)
-    spec = BY_LOCATIONS[args.locations]
-    mission, plan = scale_mission(spec)
+    spec, mission, plan = replayed_run(args)
     programs: list[Program] = []
     with _captured(programs):
-        simulate(mission, plan, jobs=1)
+        simulate(mission, plan, jobs=1, share_plans=args.sharing == "on")
     variant = args.strategy != reasoning._OPT_STRATEGY or bool(options)
     other = "variant" if variant else "prove"
     rows = [
@@ -200,7 +225,7 @@ def main() -> None:
         "summary": summary,
         "per_program": per_program,
     }
-    out = ROOT / "bench" / "results" / f"replan-{args.locations}.json"
+    out = results_file("replan", args)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(doc, indent=2) + "\n")
 

@@ -1,0 +1,50 @@
+"""The replay benches capture the programs the agents really solve.
+
+``bench/bench_replan.py`` and ``bench/bench_diagnosis.py`` patch the reasoner to
+keep its programs; a change of the reasoner's signatures must not break them
+silently (a bench is run rarely, a test at every commit).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+from pathlib import Path
+from types import ModuleType
+
+from tests.runtime.conftest import bundled
+from uavdsl.runtime.simulation import simulate
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _bench(name: str) -> ModuleType:
+    """Import ``bench/NAME.py`` as the bench runs it, leaving ``sys.path`` as it was."""
+    saved = list(sys.path)
+    sys.path.insert(0, str(ROOT / "bench"))
+    try:
+        spec = importlib.util.spec_from_file_location(name, ROOT / "bench" / f"{name}.py")
+        assert spec is not None and spec.loader is not None
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module  # dataclasses look their module up there
+        spec.loader.exec_module(module)
+        return module
+    finally:
+        sys.path[:] = saved
+
+
+def test_the_replay_benches_keep_the_programs_of_new_plans_and_diagnoses():
+    replan, diagnosis = _bench("bench_replan"), _bench("bench_diagnosis")
+    mission, plan = bundled("relay_failure")
+    programs: list = []
+    calls: list = []
+    with replan._captured(programs), diagnosis._captured(calls):
+        report = simulate(mission, plan)
+    made = [c.function for a in report.agents.values() for c in a.calls]
+    assert "plan_check" in made  # replan.lp also checks plans: those are not kept
+    assert 1 <= len(programs) <= made.count("compute_plan")
+    assert not any("checking." in p.facts for p in programs)
+    assert replan.replay(programs[0], mission, stop_short=True)["cost"]
+    assert len(calls) == made.count("explain") + made.count("date") > 0
+    again = diagnosis.replay(calls[0], 20_000, "usc,k", ())
+    assert again.proved and again.cost is not None
