@@ -13,7 +13,9 @@ delivers every picture):
 
 Both must reach the same optimum (the last cost vector); the table gives their
 conflicts (deterministic) and CPU seconds, for all programs and for those that
-needed the lookahead.
+needed the lookahead. Each replay proves the whole cost vector, the fewest moves
+included, in one call within ``CONFLICT_BUDGET``: it compares the first program's
+stopping rule, not compute_plan's tie-break in two calls (``MOVES_BUDGET``).
 
     python bench/bench_replan.py [--locations N] [--seed S] [--sharing on]
                                  [--strategy S] [--clingo OPTION ...]
