@@ -9,16 +9,14 @@
 % without re-grounding earlier steps (clingo's incremental mode).
 %
 % Only the dynamics live here; which moves are tried is planning.lp's business,
-% so agents can reuse this module with moves read from their history (hpd/2).
+% so agents can reuse this module: agent.lp derives a UAV's own moves from its
+% history (hpd/2), step by step, since a move the agent tried may have been
+% refused (a blocked pair).
 
 #program base.
 
 % The initial state: every UAV at its start location.
 h(at(U,L),0) :- start(U,L).
-
-% Actions that happened (the paper's history hpd/2, given by agents) occurred.
-#defined hpd/2.
-o(A,S) :- hpd(A,S).
 
 #program step(t).
 
