@@ -34,9 +34,13 @@ twice, the agents' plans not shared and shared (``share plans``), one after the
 other, and the ratio of their CPU times is printed (``--sharing`` runs one).
 ``--seeds 7,8,9`` generates each size with every seed given (the family, not one
 mission of it) and closes with the runs under 10 s per size; ``--sizes`` picks sizes.
+``--against FILE`` compares every run's course (all but its times) with the same run in
+an earlier ``agent-uavs.json``: the conflict budgets make it the same on any machine,
+unless the wall-clock safety net fired in either run.
 
     python bench/bench_agents.py [--quick] [--budgets] [--functions N [--sharing on]] [--jobs N]
-                                 [--uavs [--sharing S] [--seeds 7,8,...] [--sizes L,...]]
+                                 [--uavs [--sharing S] [--seeds 7,8,...] [--sizes L,...]
+                                         [--against FILE]]
                                  [--histories [--seeds 7,8,...] [--sizes L,...]]
 
 ``--histories`` instead builds, for every size of ``GRID`` (``--seeds``, ``--sizes``
@@ -331,6 +335,7 @@ def uav_grid(
     sharing: tuple[bool, ...],
     seeds: Sequence[int] = (GRID[0].seed,),
     sizes: Collection[str] | None = None,
+    against: Path | None = None,
 ) -> None:
     """The goal's map: every size of ``GRID`` (or those labelled in ``sizes``), generated
     with each of ``seeds``, on ``jobs`` threads (None: one per core), with the agents'
@@ -384,6 +389,12 @@ def uav_grid(
             )
     if len(seeds) > 1:
         _family_table(rows)
+    if against is not None:
+        earlier = json.loads(against.read_text())["runs"]
+        same, differ = compare_courses(earlier, rows)
+        print(f"\nagainst {against}: {same} runs on the same course, {len(differ)} not")
+        for line in differ:
+            print(f"  {line}")
     out = ROOT / "bench" / "results" / "agent-uavs.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     doc = {"jobs": jobs, "seeds": list(seeds), "runs": rows}
@@ -440,6 +451,32 @@ def histories(seeds: Sequence[int], sizes: Collection[str] | None) -> None:
     out.write_text(json.dumps({"seeds": list(seeds), "histories": rows}, indent=2) + "\n")
 
 
+_TIMES = ("wall_s", "cpu_s")
+"""The fields of a ``--uavs`` run that depend on the machine; every other field is its course."""
+
+
+def compare_courses(
+    earlier: Sequence[Mapping[str, Any]], rows: Sequence[Mapping[str, Any]]
+) -> tuple[int, list[str]]:
+    """How many of ``rows`` ran the same course as the same run in ``earlier`` (same
+    mission, seed and sharing; runs missing from ``earlier`` are not counted), and a
+    line per run that did not, with the fields that changed (earlier -> now)."""
+    by_run = {(r["mission"], r["seed"], r["share_plans"]): r for r in earlier}
+    same, differ = 0, []
+    for row in rows:
+        old = by_run.get((row["mission"], row["seed"], row["share_plans"]))
+        if old is None:
+            continue
+        changed = [k for k in row if k not in _TIMES and old.get(k) != row[k]]
+        if not changed:
+            same += 1
+            continue
+        what = ", ".join(f"{k} {old.get(k)} -> {row[k]}" for k in changed)
+        shared = "shared" if row["share_plans"] else "not shared"
+        differ.append(f"{row['mission']} seed {row['seed']} {shared}: {what}")
+    return same, differ
+
+
 def _family_table(rows: Sequence[Mapping[str, Any]]) -> None:
     """Per size and sharing, over the seeds: runs under 10 s, median and largest wall time,
     budget hits."""
@@ -494,6 +531,12 @@ def main() -> None:
         default=None,
         help="with --uavs, --histories: only these missions, comma-separated (e.g. 4u/8t/81l)",
     )
+    parser.add_argument(
+        "--against",
+        type=Path,
+        default=None,
+        help="with --uavs: an earlier agent-uavs.json whose runs' courses to compare",
+    )
     args = parser.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
     sizes = None if args.sizes is None else set(args.sizes.split(","))
@@ -502,7 +545,7 @@ def main() -> None:
         return
     if args.uavs:
         sharing = {"off": (False,), "on": (True,), "both": (False, True)}[args.sharing]
-        uav_grid(args.jobs, sharing, seeds, sizes)
+        uav_grid(args.jobs, sharing, seeds, sizes, args.against)
         return
     if args.budgets:
         budgets()

@@ -7,34 +7,12 @@ silently (a bench is run rarely, a test at every commit).
 
 from __future__ import annotations
 
-import importlib.util
-import sys
-from pathlib import Path
-from types import ModuleType
-
-from tests.runtime.conftest import bundled
+from tests.runtime.conftest import bench_module, bundled
 from uavdsl.runtime.simulation import simulate
-
-ROOT = Path(__file__).resolve().parents[2]
-
-
-def _bench(name: str) -> ModuleType:
-    """Import ``bench/NAME.py`` as the bench runs it, leaving ``sys.path`` as it was."""
-    saved = list(sys.path)
-    sys.path.insert(0, str(ROOT / "bench"))
-    try:
-        spec = importlib.util.spec_from_file_location(name, ROOT / "bench" / f"{name}.py")
-        assert spec is not None and spec.loader is not None
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[name] = module  # dataclasses look their module up there
-        spec.loader.exec_module(module)
-        return module
-    finally:
-        sys.path[:] = saved
 
 
 def test_the_replay_benches_keep_the_programs_of_new_plans_and_diagnoses():
-    replan, diagnosis = _bench("bench_replan"), _bench("bench_diagnosis")
+    replan, diagnosis = bench_module("bench_replan"), bench_module("bench_diagnosis")
     mission, plan = bundled("relay_failure")
     programs: list = []
     calls: list = []
