@@ -38,6 +38,23 @@ def test_a_uav_seen_elsewhere_and_the_base_s_pictures_in_words():
     )
 
 
+def test_pictures_are_told_once_per_holder_and_kind_its_own_first():
+    m = paper_mission()
+    obs = [
+        "obs(has(hb,t2),true,24)",
+        "obs(has(u1,t3),true,24)",
+        "obs(has(hb,t3),false,24)",
+        "obs(has(u1,t1),true,24)",
+        "obs(has(hb,t1),true,24)",
+        "obs(has(u1,t2),false,24)",
+    ]
+    assert noticed_text(m, "u1", obs) == (
+        "holds t1 and t3, lacks t2, learns that hb has t1 and t2 and learns that hb lacks t3"
+    )
+    every = [f"obs(has(u2,{t}),true,9)" for t in ("t3", "t1", "t2")]
+    assert noticed_text(m, "u2", every) == "holds t1-t3"
+
+
 def test_the_same_lost_contacts_again_are_not_news():
     m = paper_mission()
     obs = ["obs(in_contact(u1,hb),false,9)", "obs(at(u2,(3,3)),true,9)"]

@@ -192,13 +192,16 @@ def noticed_text(
 
     ``lost contact with hb and r1-r7 and does not see u2 at (18, 18)``. ``known``
     is the set of lost contacts the agent already told: the same set again is not
-    news, and is left out (``-v`` still shows the raw observations). An
-    observation that is not in the paper's ``obs(F,true|false,S)`` form is quoted.
+    news, and is left out (``-v`` still shows the raw observations). Pictures are
+    told once per holder and kind (``holds t1, t3 and t6-t8``, ``learns that hb
+    has t1 and t2``). An observation that is not in the paper's
+    ``obs(F,true|false,S)`` form is quoted.
     """
     lost: list[str] = []
     found: list[str] = []
     seen: dict[str, list[Point]] = {}
     missing: dict[str, list[Point]] = {}
+    pictures: dict[tuple[str, bool], list[str]] = {}
     parts: list[str] = []
     tail: list[str] = []
     for text in observations:
@@ -215,10 +218,8 @@ def noticed_text(
             (seen if value else missing).setdefault(args[0], []).append(args[1])
         elif fluent == "down" and args == [uav]:
             parts.append("finds its radio down" if value else "finds its radio working")
-        elif fluent == "has" and len(args) == 2 and args[0] == uav:
-            parts.append(f"{'holds' if value else 'lacks'} {args[1]}")
         elif fluent == "has" and len(args) == 2:
-            parts.append(f"learns that {args[0]} {'has' if value else 'lacks'} {args[1]}")
+            pictures.setdefault((args[0], value), []).append(args[1])
         else:
             tail.append(text)
     order = _order(mission)
@@ -237,6 +238,15 @@ def noticed_text(
         else:
             words.append(f"does not see {v} at {_or(absent)}")
     words.extend(parts)
+    rank = {n: i for i, n in enumerate(order)} | {uav: -1}  # its own pictures first
+    for (node, value), targets in sorted(
+        pictures.items(), key=lambda item: (rank.get(item[0][0], len(rank)), not item[0][1])
+    ):
+        held = name_list(targets, order)
+        if node == uav:
+            words.append(f"{'holds' if value else 'lacks'} {held}")
+        else:
+            words.append(f"learns that {node} {'has' if value else 'lacks'} {held}")
     words.extend(f"observes {t}" for t in tail)
     return _and(words)
 
