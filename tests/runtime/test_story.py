@@ -6,7 +6,8 @@ from dataclasses import dataclass
 
 from tests.render.conftest import paper_mission
 from tests.render.tracebuilder import build_trace
-from uavdsl.runtime.story import StoryLine, name_list, noticed_text, story
+from uavdsl.api import load_text
+from uavdsl.runtime.story import StoryLine, _pictures, name_list, noticed_text, story
 
 ORDER = ("hb", "r1", "r2", "r3", "r4", "r5", "r6", "r7", "r10", "u1", "u2")
 
@@ -59,6 +60,31 @@ def test_the_same_lost_contacts_again_are_not_news():
     m = paper_mission()
     obs = ["obs(in_contact(u1,hb),false,9)", "obs(at(u2,(3,3)),true,9)"]
     assert noticed_text(m, "u1", obs, known=frozenset({"hb"})) == "sees u2 at (3, 3)"
+
+
+def test_the_same_pictures_from_the_same_givers_to_several_uavs_are_one_handover():
+    m = load_text(
+        "mission handovers\nmove range 3\nradio range 6\nsensing range 2\nhorizon 4\n"
+        "base hb at (0, 0)\ntarget t1 at (3, 0)\ntarget t2 at (0, 3)\n"
+        "waypoints from (0, 0) to (3, 3) step 3\n"
+        + "".join(f"uav {u} at hb\n" for u in ("u1", "u2", "u3", "u4"))
+    )
+
+    def rec(step: int, pictures: dict[str, list[str]]) -> dict:
+        return {
+            "step": step,
+            "uavs": {u: {"at": [3, 3], "pictures": pictures[u]} for u in m.uavs},
+            "contact": [["u1", "u2", "u3", "u4"], ["hb"]],
+            "base_pictures": [],
+            "received": {},
+        }
+
+    before = rec(4, {"u1": ["t1"], "u2": ["t2"], "u3": ["t2"], "u4": []})
+    after = rec(5, {u: ["t1", "t2"] for u in m.uavs})
+    assert [line.text for line in _pictures(m, after, before)] == [
+        "u2 and u3 pass t2 to u1 and u4",  # told where u1's gift would have been
+        "u1 passes t1 to u2-u4",
+    ]
 
 
 def _paper_story() -> tuple[StoryLine, ...]:

@@ -572,24 +572,26 @@ def _pictures(
             )
     # Handovers: a UAV gains a picture it did not take from a UAV in contact that held it
     # (or took it now). Pictures the base already has are not worth telling.
-    gifts: dict[tuple[str, str], set[str]] = {}
+    gifts: dict[tuple[tuple[str, ...], str], set[str]] = {}
     for u in mission.uavs:
         group = _group(rec, u)
         for t in sorted(now[u] - before.get(u, set()) - took[u] - base_has):
-            givers = [
+            givers = tuple(
                 v
                 for v in mission.uavs
                 if v != u and v in group and (t in before.get(v, set()) or t in took[v])
-            ]
-            key = (_and(givers) if givers else "the network", u)
-            gifts.setdefault(key, set()).add(t)
-    for (giver, u), ts in gifts.items():
-        verb = "passes" if " and " not in giver else "pass"
-        lines.append(
-            StoryLine(
-                step, "handover", u, f"{giver} {verb} {name_list(ts, mission.targets)} to {u}"
             )
-        )
+            gifts.setdefault((givers, u), set()).add(t)
+    # The same pictures from the same givers to several UAVs: one line ("u1 passes t4 to
+    # u2-u4"), told where its first receiver's would have been.
+    receivers: dict[tuple[tuple[str, ...], frozenset[str]], list[str]] = {}
+    for (givers, u), ts in gifts.items():
+        receivers.setdefault((givers, frozenset(ts)), []).append(u)
+    for (givers, ts), to in receivers.items():
+        giver = name_list(givers, mission.uavs) if givers else "the network"
+        verb = "pass" if len(givers) > 1 else "passes"
+        pictures, whom = name_list(ts, mission.targets), name_list(to, mission.uavs)
+        lines.append(StoryLine(step, "handover", to[0], f"{giver} {verb} {pictures} to {whom}"))
     new = [t for t, s in rec.get("received", {}).items() if s == step]
     deliveries: dict[str, list[str]] = {}
     for t in sorted(new, key=mission.targets.index):
