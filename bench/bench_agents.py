@@ -54,7 +54,9 @@ reason at the same time (default: one per core); the first scale instance also
 runs with one, and the ratio of the two wall times is printed. Writes
 bench/results/agents.json (or bench/results/agent-budgets.json,
 bench/results/agent-functions-N[-shared].json, bench/results/agent-uavs.json,
-bench/results/agent-histories.json).
+bench/results/agent-histories.json). ``--uavs`` with ``--sizes`` or one sharing writes
+bench/results/agent-uavs-partial.json instead, so that the family's file is only ever
+replaced by a run of the whole family.
 """
 
 from __future__ import annotations
@@ -395,7 +397,9 @@ def uav_grid(
         print(f"\nagainst {against}: {same} runs on the same course, {len(differ)} not")
         for line in differ:
             print(f"  {line}")
-    out = ROOT / "bench" / "results" / "agent-uavs.json"
+    # Only a run of every size, plans shared and not, replaces the family's file.
+    whole = sizes is None and len(sharing) == 2
+    out = ROOT / "bench" / "results" / ("agent-uavs.json" if whole else "agent-uavs-partial.json")
     out.parent.mkdir(parents=True, exist_ok=True)
     doc = {"jobs": jobs, "seeds": list(seeds), "runs": rows}
     out.write_text(json.dumps(doc, indent=2) + "\n")
