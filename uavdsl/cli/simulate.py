@@ -219,7 +219,8 @@ def simulate_command(
         bool, typer.Option("--no-replan", help="Execute the plan blindly: agents never reason.")
     ] = False,
     seed: Annotated[
-        int, typer.Option("--seed", callback=options.seed, help="Seed of the network and solver.")
+        int,
+        typer.Option("--seed", callback=options.seed, help="Seed of the network's random draws."),
     ] = 0,
     output: Annotated[
         OutputFormat, typer.Option("--format", help="Report format.")
