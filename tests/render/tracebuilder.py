@@ -14,8 +14,8 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from uavdsl.model import Mission, Point
+from uavdsl.world.contact import linked_pairs, network_model
 from uavdsl.world.metrics import MetricsRecorder, advance, location_at
-from uavdsl.world.network import linked_pairs, network_model
 from uavdsl.world.pictures import no_pictures, target_sites
 
 __all__ = ["build_trace", "trace_text"]

@@ -12,8 +12,8 @@ import random
 import time
 
 from tests.support.missions import tiny_mission
+from uavdsl.world.contact import NETWORK_MODELS
 from uavdsl.world.metrics import evaluate
-from uavdsl.world.network import NETWORK_MODELS
 
 __all__ = ["benchmark"]
 

@@ -25,8 +25,8 @@ from itertools import product
 
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Metrics
+from uavdsl.world.contact import network_model
 from uavdsl.world.metrics import advance, evaluate
-from uavdsl.world.network import network_model
 from uavdsl.world.pictures import no_pictures, target_sites
 
 __all__ = ["SearchTooLarge", "ExhaustiveResult", "best_plan", "best_metrics"]

@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 
 from tests.support.missions import tiny_mission
 from uavdsl.model import Mission, Point, squared_distance
+from uavdsl.world.contact import AwareNetwork, linked_pairs
 from uavdsl.world.metrics import evaluate
-from uavdsl.world.network import AwareNetwork, linked_pairs
 
 INF = float("inf")
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from tests.support.missions import line_mission, tiny_mission
+from uavdsl.world.contact import contact_groups, group_index, linked_pairs
 from uavdsl.world.metrics import evaluate, location_at
-from uavdsl.world.network import contact_groups, group_index, linked_pairs
 
 
 def walk(*xs: int) -> tuple[tuple[int, int], ...]:

@@ -5,8 +5,7 @@ from __future__ import annotations
 import pytest
 
 from tests.support.missions import line_mission
-from uavdsl.world.metrics import evaluate
-from uavdsl.world.network import (
+from uavdsl.world.contact import (
     NETWORK_MODELS,
     AwareNetwork,
     OptimisticNetwork,
@@ -14,6 +13,7 @@ from uavdsl.world.network import (
     contact_groups,
     network_model,
 )
+from uavdsl.world.metrics import evaluate
 
 
 def walk(*xs: int) -> tuple[tuple[int, int], ...]:

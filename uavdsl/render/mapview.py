@@ -31,7 +31,7 @@ from uavdsl.render.layout import (
 )
 from uavdsl.render.snapshot import Snapshot
 from uavdsl.render.svg import SVG_NS, SvgWriter, num, points
-from uavdsl.world.network import linked_pairs
+from uavdsl.world.contact import linked_pairs
 
 __all__ = [
     "MapStyle",

@@ -17,8 +17,8 @@ from uavdsl.model import Mission, Point
 from uavdsl.plan import Plan
 from uavdsl.render.codes import STEP_OUT_OF_RANGE
 from uavdsl.render.trace import Trace
+from uavdsl.world.contact import linked_pairs
 from uavdsl.world.metrics import evaluate
-from uavdsl.world.network import linked_pairs
 
 __all__ = ["Snapshot", "snapshot_from_plan", "snapshot_from_trace"]
 

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Protocol
 
 from uavdsl.model import Mission, Point
-from uavdsl.world.network import AwareNetwork, linked_pairs
+from uavdsl.world.contact import AwareNetwork, linked_pairs
 from uavdsl.world.pictures import Holdings, share
 
 if TYPE_CHECKING:

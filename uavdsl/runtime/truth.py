@@ -34,8 +34,8 @@ from uavdsl.runtime.network import IdealNetwork, SimulatedNetwork
 from uavdsl.runtime.observation import Observation
 from uavdsl.runtime.radio.trace import NetworkStep
 from uavdsl.runtime.routes import next_hop, ordered_pair
+from uavdsl.world.contact import group_index
 from uavdsl.world.metrics import MetricsRecorder
-from uavdsl.world.network import group_index
 from uavdsl.world.pictures import no_pictures, take_pictures, target_sites
 
 __all__ = ["UAV_STATUSES", "UavState", "WorldState", "GroundTruth", "observe", "sensed_locations"]

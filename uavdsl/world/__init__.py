@@ -6,8 +6,7 @@ Written independently of the ASP encodings so that the two can be compared:
 """
 
 from uavdsl.world.check import PlanCheck, PlanProblem, check_plan
-from uavdsl.world.metrics import Evaluation, MetricsRecorder, StepState, evaluate
-from uavdsl.world.network import (
+from uavdsl.world.contact import (
     NETWORK_MODELS,
     AwareNetwork,
     NetworkModel,
@@ -17,6 +16,7 @@ from uavdsl.world.network import (
     linked_pairs,
     network_model,
 )
+from uavdsl.world.metrics import Evaluation, MetricsRecorder, StepState, evaluate
 
 __all__ = [
     "NETWORK_MODELS",

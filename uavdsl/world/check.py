@@ -20,8 +20,8 @@ from typing import Any
 
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Metrics, Plan
+from uavdsl.world.contact import NETWORK_MODELS
 from uavdsl.world.metrics import evaluate
-from uavdsl.world.network import NETWORK_MODELS
 
 __all__ = ["PROBLEM_NAMES", "PlanProblem", "PlanCheck", "check_plan", "structural_problems"]
 

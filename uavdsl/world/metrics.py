@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 from uavdsl.model import Mission, Point
 from uavdsl.plan import Metrics, TargetMetrics
-from uavdsl.world.network import NetworkModel, network_model
+from uavdsl.world.contact import NetworkModel, network_model
 from uavdsl.world.pictures import Holdings, no_pictures, share, take_pictures, target_sites
 
 __all__ = [

@@ -31,7 +31,7 @@ class Channel:
     """The links of one step and what is left of each direction's capacity.
 
     Built by :meth:`Radio.channel`; ``pairs`` are the links as
-    :func:`uavdsl.world.network.linked_pairs` gives them (same pairs, same order).
+    :func:`uavdsl.world.contact.linked_pairs` gives them (same pairs, same order).
     """
 
     def __init__(self, pairs, lengths, loss_of, band: int, order: dict[str, int]) -> None:

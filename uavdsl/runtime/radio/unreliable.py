@@ -48,7 +48,7 @@ from uavdsl.runtime.radio.trace import (
     NetworkSummary,
     summarize,
 )
-from uavdsl.world.network import AwareNetwork
+from uavdsl.world.contact import AwareNetwork
 from uavdsl.world.pictures import Holdings
 
 __all__ = ["UnreliableNetwork", "settings_dict"]
