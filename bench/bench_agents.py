@@ -36,7 +36,9 @@ other, and the ratio of their CPU times is printed (``--sharing`` runs one).
 mission of it) and closes with the runs under 10 s per size; ``--sizes`` picks sizes.
 ``--against FILE`` compares every run's course (all but its times) with the same run in
 an earlier ``agent-uavs.json``: the conflict budgets make it the same on any machine,
-unless the wall-clock safety net fired in either run.
+unless the wall-clock safety net fired in either run. It also prints the ratio of the
+CPU times, now against then, over the runs on the same course (the machine's drift)
+and over the changed ones, corrected by it: how a change of course is costed.
 
     python bench/bench_agents.py [--quick] [--budgets] [--functions N [--sharing on]] [--jobs N]
                                  [--uavs [--sharing S] [--seeds 7,8,...] [--sizes L,...]
@@ -397,6 +399,12 @@ def uav_grid(
         print(f"\nagainst {against}: {same} runs on the same course, {len(differ)} not")
         for line in differ:
             print(f"  {line}")
+        drift, changed = cpu_against(earlier, rows)
+        if drift is not None:
+            print(f"CPU now / then: {drift:.2f} on the same courses (the machine's drift)")
+        if changed is not None:
+            corrected = f", {changed / drift:.2f} corrected for the drift" if drift else ""
+            print(f"CPU now / then: {changed:.2f} on the changed courses{corrected}")
     # Only a run of every size, plans shared and not, replaces the family's file.
     whole = sizes is None and len(sharing) == 2
     out = ROOT / "bench" / "results" / ("agent-uavs.json" if whole else "agent-uavs-partial.json")
@@ -459,19 +467,28 @@ _TIMES = ("wall_s", "cpu_s")
 """The fields of a ``--uavs`` run that depend on the machine; every other field is its course."""
 
 
+def _paired(
+    earlier: Sequence[Mapping[str, Any]], rows: Sequence[Mapping[str, Any]]
+) -> list[tuple[Mapping[str, Any], Mapping[str, Any], list[str]]]:
+    """Each of ``rows`` with the same run in ``earlier`` (same mission, seed and sharing;
+    runs missing from ``earlier`` are left out) and the fields of its course that changed."""
+    by_run = {(r["mission"], r["seed"], r["share_plans"]): r for r in earlier}
+    pairs = []
+    for row in rows:
+        old = by_run.get((row["mission"], row["seed"], row["share_plans"]))
+        if old is not None:
+            pairs.append((old, row, [k for k in row if k not in _TIMES and old.get(k) != row[k]]))
+    return pairs
+
+
 def compare_courses(
     earlier: Sequence[Mapping[str, Any]], rows: Sequence[Mapping[str, Any]]
 ) -> tuple[int, list[str]]:
-    """How many of ``rows`` ran the same course as the same run in ``earlier`` (same
-    mission, seed and sharing; runs missing from ``earlier`` are not counted), and a
-    line per run that did not, with the fields that changed (earlier -> now)."""
-    by_run = {(r["mission"], r["seed"], r["share_plans"]): r for r in earlier}
+    """How many of ``rows`` ran the same course as the same run in ``earlier`` (runs
+    missing from ``earlier`` are not counted), and a line per run that did not, with
+    the fields that changed (earlier -> now)."""
     same, differ = 0, []
-    for row in rows:
-        old = by_run.get((row["mission"], row["seed"], row["share_plans"]))
-        if old is None:
-            continue
-        changed = [k for k in row if k not in _TIMES and old.get(k) != row[k]]
+    for old, row, changed in _paired(earlier, rows):
         if not changed:
             same += 1
             continue
@@ -479,6 +496,26 @@ def compare_courses(
         shared = "shared" if row["share_plans"] else "not shared"
         differ.append(f"{row['mission']} seed {row['seed']} {shared}: {what}")
     return same, differ
+
+
+def cpu_against(
+    earlier: Sequence[Mapping[str, Any]], rows: Sequence[Mapping[str, Any]]
+) -> tuple[float | None, float | None]:
+    """The CPU time of ``rows`` against ``earlier``'s, as two ratios (now / earlier):
+    over the runs on the same course, and over the runs whose course changed (``None``
+    where there is no such run).
+
+    The first is the machine's drift between the two runs, since those runs made the
+    same calls; divide the second by it to compare the changed runs. Measured this
+    way, two variants that looked 15% faster on the family were not
+    (docs/performance.md)."""
+    totals = {True: [0.0, 0.0], False: [0.0, 0.0]}
+    for old, row, changed in _paired(earlier, rows):
+        pair = totals[not changed]
+        pair[0] += float(row["cpu_s"])
+        pair[1] += float(old["cpu_s"])
+    ratios = [now / then if then else None for now, then in (totals[True], totals[False])]
+    return ratios[0], ratios[1]
 
 
 def _family_table(rows: Sequence[Mapping[str, Any]]) -> None:

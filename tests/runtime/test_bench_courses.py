@@ -39,3 +39,24 @@ def test_times_alone_leave_a_course_the_same_and_any_other_field_changes_it():
     assert differ == [
         "4u/8t/144l seed 8 not shared: budget_hits 0 -> 1, reproducible False -> True"
     ]
+
+
+def test_the_runs_on_the_same_course_measure_the_machine_and_the_others_the_change():
+    cpu_against = bench_module("bench_agents").cpu_against
+    earlier = [_run(7, True, cpu_s=10.0), _run(8, True, cpu_s=30.0), _run(9, True, cpu_s=20.0)]
+    now = [
+        _run(7, True, cpu_s=8.0),  # the same course, on a machine 0.8 times as slow
+        _run(8, True, cpu_s=24.0, length=28),
+        _run(9, True, cpu_s=20.0, calls=250),
+        _run(10, True, cpu_s=1.0),  # not in the earlier file: not counted
+    ]
+    drift, changed = cpu_against(earlier, now)
+    assert drift == 0.8
+    assert changed == 44.0 / 50.0  # 1.1 times the CPU once divided by the drift
+
+
+def test_without_runs_of_one_kind_its_ratio_is_none():
+    cpu_against = bench_module("bench_agents").cpu_against
+    earlier = [_run(7, True, cpu_s=10.0)]
+    assert cpu_against(earlier, [_run(7, True, cpu_s=12.0)]) == (1.2, None)
+    assert cpu_against(earlier, [_run(7, True, cpu_s=12.0, length=30)]) == (None, 1.2)
