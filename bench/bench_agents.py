@@ -467,9 +467,11 @@ _TIMES = ("wall_s", "cpu_s")
 """The fields of a ``--uavs`` run that depend on the machine; every other field is its course."""
 
 
-def _paired(
-    earlier: Sequence[Mapping[str, Any]], rows: Sequence[Mapping[str, Any]]
-) -> list[tuple[Mapping[str, Any], Mapping[str, Any], list[str]]]:
+_Pair = tuple[Mapping[str, Any], Mapping[str, Any], list[str]]
+"""A run of an earlier file, the same run now, and the fields of its course that changed."""
+
+
+def _paired(earlier: Sequence[Mapping[str, Any]], rows: Sequence[Mapping[str, Any]]) -> list[_Pair]:
     """Each of ``rows`` with the same run in ``earlier`` (same mission, seed and sharing;
     runs missing from ``earlier`` are left out) and the fields of its course that changed."""
     by_run = {(r["mission"], r["seed"], r["share_plans"]): r for r in earlier}
@@ -509,13 +511,13 @@ def cpu_against(
     same calls; divide the second by it to compare the changed runs. Measured this
     way, two variants that looked 15% faster on the family were not
     (docs/performance.md)."""
-    totals = {True: [0.0, 0.0], False: [0.0, 0.0]}
-    for old, row, changed in _paired(earlier, rows):
-        pair = totals[not changed]
-        pair[0] += float(row["cpu_s"])
-        pair[1] += float(old["cpu_s"])
-    ratios = [now / then if then else None for now, then in (totals[True], totals[False])]
-    return ratios[0], ratios[1]
+    pairs = _paired(earlier, rows)
+
+    def ratio(chosen: list[_Pair]) -> float | None:
+        then = sum(float(old["cpu_s"]) for old, _, _ in chosen)
+        return sum(float(row["cpu_s"]) for _, row, _ in chosen) / then if then else None
+
+    return ratio([p for p in pairs if not p[2]]), ratio([p for p in pairs if p[2]])
 
 
 def _family_table(rows: Sequence[Mapping[str, Any]]) -> None:
