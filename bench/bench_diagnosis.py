@@ -17,12 +17,12 @@ tells:
 The conflicts in the run (multi-shot, with the solver's learnt state) and in the
 fresh program differ: the fresh figures compare settings, not the run.
 
-    python bench/bench_diagnosis.py [--locations N] [--seed S] [--sharing on] [--limit C]
-                                    [--strategy S] [--clingo OPTION ...]
+    python bench/bench_diagnosis.py [--locations N] [--seed S] [--uavs U] [--sharing on]
+                                    [--limit C] [--strategy S] [--clingo OPTION ...]
 
-``--seed`` and ``--sharing`` choose the run, as for ``bench/bench_replan.py``. Prints
+``--seed``, ``--uavs`` and ``--sharing`` choose the run, as for ``bench/bench_replan.py``. Prints
 a table per function and the calls that needed more than their budget; writes
-bench/results/diagnosis-N[-sSEED][-shared].json (only for the agents' own settings).
+bench/results/diagnosis-N[-Uu][-sSEED][-shared].json (only for the agents' own settings).
 """
 
 from __future__ import annotations

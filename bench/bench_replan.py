@@ -17,15 +17,21 @@ needed the lookahead. Each replay proves the whole cost vector, the fewest moves
 included, in one call within ``CONFLICT_BUDGET``: it compares the first program's
 stopping rule, not compute_plan's tie-break in two calls (``MOVES_BUDGET``).
 
-    python bench/bench_replan.py [--locations N] [--seed S] [--sharing on]
-                                 [--strategy S] [--clingo OPTION ...]
+    python bench/bench_replan.py [--locations N] [--seed S] [--uavs U] [--sharing on]
+                                 [--as-agents] [--strategy S] [--clingo OPTION ...]
 
-``--seed`` generates the instance with another seed, ``--sharing on`` simulates it
+``--as-agents`` replays each program as ``compute_plan`` itself solves it instead
+(``Reasoner._best_plan``: the tie-break's ``MOVES_BUDGET``, the two calls after it,
+``CONFLICT_BUDGET`` for each): which programs meet a budget, with which calls, and
+the plan kept then. Writes bench/results/replan-agents-N[...].json.
+
+``--seed`` generates the instance with another seed, ``--uavs 3`` takes the family's
+3 UAVs and 7 targets instead of the instance's own, ``--sharing on`` simulates it
 with plans shared: the run whose programs are replayed. ``--strategy`` replays
 with another optimization strategy than the agents' (``usc,k``), ``--clingo`` adds
 solver options (``--clingo=--opt-usc-shrink=rgs``): to compare them on the
 programs the agents really build. Writes
-bench/results/replan-N[-sSEED][-shared].json (only for the agents' own strategy
+bench/results/replan-N[-Uu][-sSEED][-shared].json (only for the agents' own strategy
 and options).
 """
 
@@ -56,6 +62,9 @@ from uavdsl.plan import Plan  # noqa: E402
 from uavdsl.runtime import reasoning  # noqa: E402
 from uavdsl.runtime.reasoning import Reasoner  # noqa: E402
 from uavdsl.runtime.simulation import simulate  # noqa: E402
+
+TARGETS = {3: 7, 4: 8}
+"""The family's targets for its 3 and 4 UAVs (``bench_agents.GRID``)."""
 
 
 @dataclass(frozen=True)
@@ -153,10 +162,71 @@ def replay(
     }
 
 
+def replay_as_agents(program: Program, mission: Mission, plan: Plan) -> dict[str, object]:
+    """Solve ``program`` as compute_plan does (``Reasoner._best_plan``): the first program,
+    the lookahead, the one call within ``MOVES_BUDGET`` and the two calls after it, each
+    within the agents' budgets. Which calls met a budget, and the plan kept."""
+    c0 = time.process_time()
+    reasoner = Reasoner(mission, program.uav, plan.paths, reuse=False, seed=program.seed)
+    reasoner.plan_bound = program.now + program.first
+    reasoner.lookahead = program.reach
+    result, _ = reasoner._best_plan(program.facts, program.now)
+    calls = reasoner.calls
+    return {
+        "cost": list(result.cost),
+        "status": result.status,
+        "calls": [c.status for c in calls],
+        "conflicts": sum(c.conflicts for c in calls),
+        "budget_hits": sum(1 for c in calls if c.stopped_by is not None),
+        "seconds": time.process_time() - c0,
+    }
+
+
+def _as_agents(spec: Instance, args: argparse.Namespace, mission: Mission, plan: Plan) -> None:
+    """``--as-agents``: every program replayed as the agents solve it; table and JSON."""
+    programs: list[Program] = []
+    with _captured(programs):
+        simulate(mission, plan, jobs=1, share_plans=args.sharing == "on")
+    rows = [(p, replay_as_agents(p, mission, plan)) for p in programs]
+    print(f"{spec.label} seed {spec.seed}: {len(rows)} programs, replayed as the agents solve them")
+    print("uav | now | first | reach | calls | conflicts | budget hits | plan cost | CPU s")
+    for p, r in rows:
+        calls = " ".join(r["calls"])  # type: ignore[arg-type]
+        print(
+            f"{p.uav} | {p.now} | {p.first} | {p.reach} | {calls} | {r['conflicts']}"
+            f" | {r['budget_hits']} | {r['cost']} | {r['seconds']:.2f}"
+        )
+    summary = {
+        key: sum(r[key] for _, r in rows)  # type: ignore[misc]
+        for key in ("conflicts", "budget_hits", "seconds")
+    }
+    summary["seconds"] = round(summary["seconds"], 2)
+    print(" | ".join(f"{k} {v}" for k, v in summary.items()))
+    doc = {
+        "mission": spec.label,
+        "seed": spec.seed,
+        "summary": summary,
+        "per_program": [
+            {"uav": p.uav, "now": p.now, "first": p.first, "reach": p.reach, **r}
+            | {"seconds": round(r["seconds"], 3)}  # type: ignore[arg-type]
+            for p, r in rows
+        ],
+    }
+    out = results_file("replan-agents", args)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(doc, indent=2) + "\n")
+
+
 def replay_options(parser: argparse.ArgumentParser, locations: int) -> None:
     """The options of a bench that replays the agents' programs: which run, which settings."""
     parser.add_argument("--locations", type=int, default=locations, choices=sorted(BY_LOCATIONS))
     parser.add_argument("--seed", type=int, default=BY_LOCATIONS[locations].seed)
+    parser.add_argument(
+        "--uavs",
+        type=int,
+        choices=sorted(TARGETS),
+        help="3 or 4 UAVs (the family's 7 or 8 targets)",
+    )
     parser.add_argument("--sharing", choices=("off", "on"), default="off", help="plans shared")
     parser.add_argument("--strategy", default=reasoning._OPT_STRATEGY)
     parser.add_argument("--clingo", action="append", default=[], metavar="OPTION")
@@ -165,22 +235,35 @@ def replay_options(parser: argparse.ArgumentParser, locations: int) -> None:
 def replayed_run(args: argparse.Namespace) -> tuple[Instance, Mission, Plan]:
     """The scale instance the options name (``--locations``, ``--seed``) and its plan."""
     spec = dataclasses.replace(BY_LOCATIONS[args.locations], seed=args.seed)
+    if args.uavs is not None:
+        spec = dataclasses.replace(spec, uavs=args.uavs, targets=TARGETS[args.uavs])
     return (spec, *scale_mission(spec))
 
 
 def results_file(prefix: str, args: argparse.Namespace) -> Path:
-    """bench/results/PREFIX-N[-sSEED][-shared].json: the run the options name."""
-    seed = "" if args.seed == BY_LOCATIONS[args.locations].seed else f"-s{args.seed}"
+    """bench/results/PREFIX-N[-Uu][-sSEED][-shared].json: the run the options name (``-Uu``
+    when ``--uavs`` differs from the instance's own)."""
+    default = BY_LOCATIONS[args.locations]
+    uavs = "" if args.uavs in (None, default.uavs) else f"-{args.uavs}u"
+    seed = "" if args.seed == default.seed else f"-s{args.seed}"
     shared = "-shared" if args.sharing == "on" else ""
-    return ROOT / "bench" / "results" / f"{prefix}-{args.locations}{seed}{shared}.json"
+    return ROOT / "bench" / "results" / f"{prefix}-{args.locations}{uavs}{seed}{shared}.json"
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     replay_options(parser, 100)
+    parser.add_argument(
+        "--as-agents",
+        action="store_true",
+        help="replay each program as compute_plan solves it, budgets and two calls included",
+    )
     args = parser.parse_args()
     options = tuple(args.clingo)
     spec, mission, plan = replayed_run(args)
+    if args.as_agents:
+        _as_agents(spec, args, mission, plan)
+        return
     programs: list[Program] = []
     with _captured(programs):
         simulate(mission, plan, jobs=1, share_plans=args.sharing == "on")

@@ -26,3 +26,21 @@ def test_the_replay_benches_keep_the_programs_of_new_plans_and_diagnoses():
     assert len(calls) == made.count("explain") + made.count("date") > 0
     again = diagnosis.replay(calls[0], 20_000, "usc,k", ())
     assert again.proved and again.cost is not None
+
+
+def test_a_plan_replayed_as_the_agents_solve_it_makes_the_calls_the_run_made():
+    replan = bench_module("bench_replan")
+    mission, plan = bundled("relay_failure")
+    programs: list = []
+    with replan._captured(programs):
+        report = simulate(mission, plan)
+    for program in programs[:3]:
+        replayed = replan.replay_as_agents(program, mission, plan)
+        run = [
+            c
+            for c in report.agents[program.uav].calls
+            if c.function == "compute_plan" and c.step == program.now
+        ]
+        assert replayed["calls"] == [c.status for c in run]
+        assert replayed["conflicts"] == sum(c.conflicts for c in run)
+        assert replayed["budget_hits"] == 0 and replayed["cost"]

@@ -1022,10 +1022,7 @@ class Reasoner:
         located = self._locate(now, "locate")
         if not located.has_model:
             return None
-        instance = self._replan_instance(now, located.symbols)
-        r, steps = self._plan(instance, now, two_calls=False)
-        if r.status == "tie-break":
-            r, steps = self._plan(instance, now, two_calls=True)
+        r, steps = self._best_plan(self._replan_instance(now, located.symbols), now)
         if not r.has_model:
             return None
         at: dict[int, Point] = {}
@@ -1065,6 +1062,14 @@ class Reasoner:
         ctl.ground([("base", []), ("check", [_num(0)]), *_steps(1, steps)])
         self.work += (steps + 1) * self._cell
         return ctl
+
+    def _best_plan(self, instance: str, now: int) -> tuple[_Result, int]:
+        """The best plan of replan.lp on ``instance``, and the steps ahead it covers: in one
+        call, or in two when ``MOVES_BUDGET`` stops the one (:meth:`_plan`)."""
+        r, steps = self._plan(instance, now, two_calls=False)
+        if r.status == "tie-break":
+            r, steps = self._plan(instance, now, two_calls=True)
+        return r, steps
 
     def _plan(self, instance: str, now: int, two_calls: bool) -> tuple[_Result, int]:
         """The best plan of replan.lp on ``instance``, and the steps ahead it covers.
