@@ -30,7 +30,6 @@ from __future__ import annotations
 import argparse
 import copy
 import dataclasses
-import json
 import sys
 import time
 from collections.abc import Iterator
@@ -45,7 +44,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
-from bench_replan import replay_options, replayed_run, results_file  # noqa: E402
+from bench_replan import replay_options, replayed_run, write_results  # noqa: E402
 
 from uavdsl.runtime import reasoning  # noqa: E402
 from uavdsl.runtime.reasoning import Reasoner  # noqa: E402
@@ -194,9 +193,7 @@ def main() -> None:
             for c, r in rows
         ],
     }
-    out = results_file("diagnosis", args)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(doc, indent=2) + "\n")
+    write_results("diagnosis", args, doc)
 
 
 if __name__ == "__main__":

@@ -184,10 +184,7 @@ def replay_as_agents(program: Program, mission: Mission, plan: Plan) -> dict[str
 
 def _as_agents(spec: Instance, args: argparse.Namespace, mission: Mission, plan: Plan) -> None:
     """``--as-agents``: every program replayed as the agents solve it; table and JSON."""
-    programs: list[Program] = []
-    with _captured(programs):
-        simulate(mission, plan, jobs=1, share_plans=args.sharing == "on")
-    rows = [(p, replay_as_agents(p, mission, plan)) for p in programs]
+    rows = [(p, replay_as_agents(p, mission, plan)) for p in _programs(mission, plan, args)]
     print(f"{spec.label} seed {spec.seed}: {len(rows)} programs, replayed as the agents solve them")
     print("uav | now | first | reach | calls | conflicts | budget hits | plan cost | CPU s")
     for p, r in rows:
@@ -212,9 +209,7 @@ def _as_agents(spec: Instance, args: argparse.Namespace, mission: Mission, plan:
             for p, r in rows
         ],
     }
-    out = results_file("replan-agents", args)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(doc, indent=2) + "\n")
+    write_results("replan-agents", args, doc)
 
 
 def replay_options(parser: argparse.ArgumentParser, locations: int) -> None:
@@ -240,14 +235,25 @@ def replayed_run(args: argparse.Namespace) -> tuple[Instance, Mission, Plan]:
     return (spec, *scale_mission(spec))
 
 
-def results_file(prefix: str, args: argparse.Namespace) -> Path:
-    """bench/results/PREFIX-N[-Uu][-sSEED][-shared].json: the run the options name (``-Uu``
-    when ``--uavs`` differs from the instance's own)."""
+def write_results(prefix: str, args: argparse.Namespace, doc: object) -> Path:
+    """Write ``doc`` to bench/results/PREFIX-N[-Uu][-sSEED][-shared].json, the run the
+    options name (``-Uu`` when ``--uavs`` differs from the instance's own)."""
     default = BY_LOCATIONS[args.locations]
     uavs = "" if args.uavs in (None, default.uavs) else f"-{args.uavs}u"
     seed = "" if args.seed == default.seed else f"-s{args.seed}"
     shared = "-shared" if args.sharing == "on" else ""
-    return ROOT / "bench" / "results" / f"{prefix}-{args.locations}{uavs}{seed}{shared}.json"
+    out = ROOT / "bench" / "results" / f"{prefix}-{args.locations}{uavs}{seed}{shared}.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(doc, indent=2) + "\n")
+    return out
+
+
+def _programs(mission: Mission, plan: Plan, args: argparse.Namespace) -> list[Program]:
+    """Every program compute_plan built in the run the options name."""
+    programs: list[Program] = []
+    with _captured(programs):
+        simulate(mission, plan, jobs=1, share_plans=args.sharing == "on")
+    return programs
 
 
 def main() -> None:
@@ -264,9 +270,7 @@ def main() -> None:
     if args.as_agents:
         _as_agents(spec, args, mission, plan)
         return
-    programs: list[Program] = []
-    with _captured(programs):
-        simulate(mission, plan, jobs=1, share_plans=args.sharing == "on")
+    programs = _programs(mission, plan, args)
     variant = args.strategy != reasoning._OPT_STRATEGY or bool(options)
     other = "variant" if variant else "prove"
     rows = [
@@ -310,9 +314,7 @@ def main() -> None:
         "summary": summary,
         "per_program": per_program,
     }
-    out = results_file("replan", args)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(doc, indent=2) + "\n")
+    write_results("replan", args, doc)
 
 
 if __name__ == "__main__":
