@@ -107,9 +107,12 @@ BY_LOCATIONS = {
 }
 """``--functions``'s instances, by their number of locations (81: between the family's)."""
 
+TARGETS = {3: 7, 4: 8}
+"""The family's targets for its 3 and 4 UAVs."""
+
 GRID = [
     Instance(uavs, targets, side, horizon=horizon)
-    for uavs, targets in ((3, 7), (4, 8))
+    for uavs, targets in TARGETS.items()
     for side, horizon in ((7, 30), (8, 30), (9, 36), (10, 40), (12, 44))
 ]
 """``--uavs``: 49, 64, 81, 100 and 144 locations, with 3 UAVs and 7 targets, then 4 UAVs

@@ -54,7 +54,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
-from bench_agents import BY_LOCATIONS, scale_mission  # noqa: E402
+from bench_agents import BY_LOCATIONS, TARGETS, scale_mission  # noqa: E402
 from bench_planner import Instance  # noqa: E402
 
 from uavdsl.model import Mission  # noqa: E402
@@ -62,9 +62,6 @@ from uavdsl.plan import Plan  # noqa: E402
 from uavdsl.runtime import reasoning  # noqa: E402
 from uavdsl.runtime.reasoning import Reasoner  # noqa: E402
 from uavdsl.runtime.simulation import simulate  # noqa: E402
-
-TARGETS = {3: 7, 4: 8}
-"""The family's targets for its 3 and 4 UAVs (``bench_agents.GRID``)."""
 
 
 @dataclass(frozen=True)
@@ -177,7 +174,7 @@ def replay_as_agents(program: Program, mission: Mission, plan: Plan) -> dict[str
         "status": result.status,
         "calls": [c.status for c in calls],
         "conflicts": sum(c.conflicts for c in calls),
-        "budget_hits": sum(1 for c in calls if c.stopped_by is not None),
+        "budget_hits": sum(1 for c in calls if c.stopped_by == "budget"),
         "seconds": time.process_time() - c0,
     }
 
