@@ -209,3 +209,34 @@ def test_share_plans_in_the_file_or_on_the_command_line_and_its_override(tmp_pat
     report = json.loads(r.output)
     assert report["share_plans"] is True
     assert any("heard" in a for step in report["steps"] for a in step["agents"].values())
+
+
+def test_the_budget_is_the_conflicts_of_each_reasoning_call_and_the_report_says_which():
+    mission = str(MISSIONS / "uav_divert.mission")
+    default = json.loads(runner.invoke(app, ["simulate", mission, "--format", "json"]).output)
+    assert default["budget"] == 20_000
+    assert all(a["budget_hits"] == 0 for a in default["agents"].values())
+    r = runner.invoke(app, ["simulate", mission, "--budget", "1", "--format", "json"])
+    tight = json.loads(r.output)
+    assert tight["budget"] == 1 and tight["reproducible"] is True
+    hits = sum(a["budget_hits"] for a in tight["agents"].values())
+    assert hits > 0
+    # The story tells each stop at its step, and the outcome counts them with the ways out.
+    text = runner.invoke(app, ["simulate", mission, "--budget", "1"]).output.splitlines()
+    assert sum("stopped at its budget" in line for line in text) == hits
+    count = f"{hits} reasoning calls stopped at their budget of 1 conflict, told at their steps:"
+    at = text.index(count)
+    assert text[at - 1].startswith("mission ")
+    ways = "  a larger --budget lets them finish; shared plans (--share-plans) often avoid them"
+    assert text[at + 1] == ways
+    # A run that stops nothing says nothing about the budget.
+    assert "budget" not in runner.invoke(app, ["simulate", mission]).output
+    blind = runner.invoke(app, ["simulate", mission, "--no-replan", "--format", "json"])
+    assert json.loads(blind.output)["budget"] is None
+
+
+@pytest.mark.parametrize("budget", ["0", "-5", "1000000001", "many"])
+def test_a_budget_out_of_range_exits_2_naming_the_option(budget):
+    r = runner.invoke(app, ["simulate", str(MISSIONS / "uav_divert.mission"), "--budget", budget])
+    assert r.exit_code == 2
+    assert "--budget" in r.output

@@ -29,6 +29,7 @@ def test_the_api_page_s_examples_run_in_order(monkeypatch) -> None:
     assert "broken.mission:3:6: E010 expected `range`, found name `rang`" in printed
     assert "raise the horizon to at least" in printed  # NoPlan's suggestion
     assert re.search(r"^aware True \d+ \d+$", printed, re.M)  # the sweep's rows
+    assert "\n1 True\n" in printed  # a budget of one conflict: still reproducible
 
 
 def test_every_api_function_is_on_the_page() -> None:

@@ -80,10 +80,22 @@ def test_a_tiny_budget_stops_calls_the_same_way_every_time_and_says_so():
     assert hits, "a budget of one conflict stops some call"
     assert first.reproducible, "a budget hit does not depend on the machine"
     assert _bytes(first) == _bytes(again)
+    assert first.budget == 1 and first.to_dict()["budget"] == 1
+    assert json.loads(next(iter(trace_lines(first))))["budget"] == 1
     agents = first.to_dict()["agents"]
     assert sum(a["budget_hits"] for a in agents.values()) == len(hits)
     notes = [n["note"] for a in agents.values() for n in a["notes"]]
     assert any("hit its conflict budget (1)" in n for n in notes)
+
+
+def test_the_dating_gets_a_tenth_of_the_budget_and_a_budget_below_one_conflict_is_refused():
+    mission, plan = bundled("uav_divert")
+    assert DATING_BUDGET == CONFLICT_BUDGET // 10
+    reasoner = Agent(brief(mission, plan, "u1"), conflicts=95).reasoner
+    assert (reasoner.budget("explain"), reasoner.budget("date")) == (95, 9)
+    assert Agent(brief(mission, plan, "u1"), conflicts=5).reasoner.budget("date") == 1
+    with pytest.raises(ValueError, match="at least 1 conflict"):
+        simulate(mission, plan, conflicts=0)
 
 
 def test_a_wall_clock_net_that_fires_marks_the_run_as_not_reproducible():

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 if TYPE_CHECKING:  # the stages are imported lazily, inside the functions
     from uavdsl.diagnostics import Diagnostic
@@ -139,6 +139,7 @@ def simulate(
     time_limit: float | None = None,
     jobs: int | None = None,
     share_plans: bool | None = None,
+    budget: int | None = None,
 ) -> SimulationReport:
     """Run ``plan`` (default: the ``strategy`` plan, made now) with one agent per UAV.
 
@@ -148,13 +149,17 @@ def simulate(
     ``jobs`` agents reason at the same time (default: one per core; pass 1 when
     you run several simulations in parallel yourself); it never changes the report.
     ``share_plans`` overrides the mission's ``share plans`` (``None``: as the file says).
+    ``budget`` is the solver conflicts each reasoning call may use (default
+    ``uavdsl.runtime.reasoning.CONFLICT_BUDGET``, 20 000; ``report.budget`` says which).
     """
     from uavdsl.runtime.simulation import simulate as run
     from uavdsl.solve import plan_mission
 
     if plan is None:
         plan = plan_mission(mission, strategy, time_limit=time_limit).plan
-    limits = {} if time_limit is None else {"time_limit": time_limit}
+    limits: dict[str, Any] = {} if time_limit is None else {"time_limit": time_limit}
+    if budget is not None:
+        limits["conflicts"] = budget
     return run(
         mission, plan, replan=replan, seed=seed, jobs=jobs, share_plans=share_plans, **limits
     )

@@ -30,7 +30,12 @@ from uavdsl.cli.root import app
 from uavdsl.diagnostics import MissionError
 from uavdsl.plan import Metrics
 from uavdsl.runtime.report import SimulationReport, trace_lines
-from uavdsl.runtime.simulation import DEFAULT_TIME_LIMIT, PlanMismatch, simulate
+from uavdsl.runtime.simulation import (
+    DEFAULT_CONFLICTS,
+    DEFAULT_TIME_LIMIT,
+    PlanMismatch,
+    simulate,
+)
 from uavdsl.runtime.story import calls_text, report_story
 
 __all__ = ["simulate_command", "format_report_text"]
@@ -71,6 +76,9 @@ def _cell(m: Metrics, row: str, target: str | None = None) -> str:
 WIDTH = 120
 """What the agent noticed and how it explains it share a line when it fits in this width."""
 
+MAX_BUDGET = 1_000_000_000
+"""The largest ``--budget``: clingo counts a solve limit in 32 bits."""
+
 WORLD_FACTS = ("event", "take", "handover", "delivery")
 """Story lines told on their step's line, after where the UAVs are."""
 
@@ -92,6 +100,22 @@ def _outcome_line(report: SimulationReport) -> str:
     if not report.reproducible:
         line += "; NOT REPRODUCIBLE: a reasoning call hit its wall-clock limit"
     return line
+
+
+def _budget_lines(report: SimulationReport) -> list[str]:
+    """How many reasoning calls their conflict budget stopped, and the ways out."""
+    stopped = sum(c.stopped_by == "budget" for a in report.agents.values() for c in a.calls)
+    if not stopped:
+        return []
+    budget = report.budget
+    calls = "1 reasoning call" if stopped == 1 else f"{stopped} reasoning calls"
+    their = "its" if stopped == 1 else "their"
+    conflicts = "1 conflict" if budget == 1 else f"{budget} conflicts"
+    ways = "a larger --budget lets them finish"
+    if not report.share_plans:
+        ways += "; shared plans (--share-plans) often avoid them"
+    told = f"{calls} stopped at {their} budget of {conflicts}, told at {their} steps:"
+    return [told, f"  {ways}"]
 
 
 def _calls_at(report: SimulationReport, first: int, last: int) -> list[str]:
@@ -171,6 +195,7 @@ def format_report_text(
     lines.extend(_story_text(report, verbose))
     lines.append("")
     lines.append(_outcome_line(report))
+    lines.extend(_budget_lines(report))
     if verbose:
         for u, a in report.agents.items():
             if report.replan:
@@ -231,6 +256,17 @@ def simulate_command(
             "--trace", metavar="FILE", help="Write a JSON Lines trace (docs/trace-format.md)."
         ),
     ] = None,
+    budget: Annotated[
+        int,
+        typer.Option(
+            "--budget",
+            min=1,
+            max=MAX_BUDGET,
+            metavar="CONFLICTS",
+            help="Solver conflicts each reasoning call may use (deterministic: the same "
+            "report on every machine; an explanation's dating gets a tenth).",
+        ),
+    ] = DEFAULT_CONFLICTS,
     time_limit: Annotated[
         float | None,
         typer.Option(
@@ -310,6 +346,7 @@ def simulate_command(
             seed=seed,
             time_limit=agent_limit,
             network=radio,
+            conflicts=budget,
             jobs=jobs,
             share_plans=share_plans,
         )

@@ -57,6 +57,7 @@ __all__ = [
     "AGENT_MODULE",
     "CONFLICT_BUDGET",
     "DATING_BUDGET",
+    "DATING_SHARE",
     "MOVES_BUDGET",
     "SAFETY_NET_SECONDS",
     "CallStats",
@@ -88,8 +89,9 @@ long histories in which several UAVs are explained as unpredictable. A call stop
 it ends the same way on every machine and under any load: its best answer so far is
 used, as after a wall-clock timeout, and the run stays reproducible."""
 
-DATING_BUDGET = 2_000
-"""Conflicts allowed to explain's second call, which only dates the events found.
+DATING_SHARE = 10
+"""explain's second call, which only dates the events found, may use a tenth of the
+conflicts a call may use (``DATING_BUDGET`` under the default ``CONFLICT_BUDGET``).
 
 The dates make the story canonical but change no event, so they get a budget of
 their own, well below ``CONFLICT_BUDGET``: on the bench's 144-location mission a
@@ -97,6 +99,9 @@ run's dating calls once needed 49 835 conflicts in all, most in a few calls
 about several UAVs explained as unpredictable over long histories. Stopped by it,
 the dates are the best found so far (still an explanation with the fewest events),
 and the story says so at that step."""
+
+DATING_BUDGET = CONFLICT_BUDGET // DATING_SHARE
+"""The dating's conflicts under the default budget: 2 000."""
 
 MOVES_BUDGET = 2_000
 """Conflicts allowed to compute_plan's one-call search for the plan with the fewest moves
@@ -744,8 +749,8 @@ class Reasoner:
         return self.stop_words(self.calls[-1] if self.calls else None)
 
     def budget(self, function: str) -> int:
-        """The conflicts a call of ``function`` may use: the dating has a smaller budget."""
-        return min(self.conflicts, DATING_BUDGET) if function == "date" else self.conflicts
+        """The conflicts a call of ``function`` may use; the dating's is a tenth of the others'."""
+        return max(1, self.conflicts // DATING_SHARE) if function == "date" else self.conflicts
 
     def stop_words(self, call: CallStats | None) -> str:
         """How ``call`` was stopped, in words."""

@@ -130,6 +130,9 @@ class SimulationReport:
     """The unreliable network's counters (``None`` on the ideal network)."""
     share_plans: bool = False
     """The agents told their plans to the partners in radio contact (``share plans``)."""
+    budget: int | None = None
+    """The conflicts each reasoning call of the agents could use (``None``: no agent
+    reasoned, the plan was executed blindly)."""
 
     @property
     def success(self) -> bool:
@@ -148,6 +151,7 @@ class SimulationReport:
             "seed": self.seed,
             "replan": self.replan,
             "share_plans": self.share_plans,
+            "budget": self.budget,
             "success": self.success,
             "reproducible": self.reproducible,
             "metrics": _metrics(self.metrics),
@@ -174,6 +178,7 @@ def _header(report: SimulationReport) -> dict[str, Any]:
         "seed": report.seed,
         "replan": report.replan,
         "share_plans": report.share_plans,
+        "budget": report.budget,
         "horizon": m.horizon,
         "radio_range": m.radio_range,
         "move_range": m.move_range,

@@ -224,6 +224,8 @@ def simulate(
     whether the agents tell their plans to the partners in radio contact
     (:mod:`uavdsl.runtime.sharing`).
     """
+    if conflicts < 1:
+        raise ValueError(f"a reasoning call needs a budget of at least 1 conflict, not {conflicts}")
     _check_plan(mission, plan)
     if replan:
         check_simulation_size(mission)
@@ -286,4 +288,5 @@ def simulate(
         agents={u: a.report() for u, a in agents.items()},
         network=world.network.summary(),
         share_plans=sharing,
+        budget=conflicts if replan else None,
     )
