@@ -29,6 +29,7 @@ __all__ = [
     "MAX_DOCUMENT_DEPTH",
     "MAX_SEED",
     "MAX_TIME_LIMIT",
+    "MAX_BUDGET",
     "MAX_TOTAL_BYTES",
     "MAX_LATTICE_POINTS",
     "MAX_DIAGNOSTICS_PER_FILE",
@@ -120,6 +121,10 @@ MAX_SEED = 2**32 - 1
 
 MAX_TIME_LIMIT = 24 * 60 * 60.0
 """Largest ``--time-limit`` in seconds (a day); a limit is also finite and positive."""
+
+MAX_BUDGET = 10**9
+"""Largest agents' ``--budget`` in solver conflicts: clingo counts a solve limit in 32 bits,
+and a billion conflicts is days of search; the wall-clock safety net still stops a call."""
 
 # -- the front end, across files and lattices -----------------------------------------
 

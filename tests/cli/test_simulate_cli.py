@@ -233,10 +233,3 @@ def test_the_budget_is_the_conflicts_of_each_reasoning_call_and_the_report_says_
     assert "budget" not in runner.invoke(app, ["simulate", mission]).output
     blind = runner.invoke(app, ["simulate", mission, "--no-replan", "--format", "json"])
     assert json.loads(blind.output)["budget"] is None
-
-
-@pytest.mark.parametrize("budget", ["0", "-5", "1000000001", "many"])
-def test_a_budget_out_of_range_exits_2_naming_the_option(budget):
-    r = runner.invoke(app, ["simulate", str(MISSIONS / "uav_divert.mission"), "--budget", budget])
-    assert r.exit_code == 2
-    assert "--budget" in r.output

@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 
 from tests.support.evaluate_tasks import LIMITS
 from uavdsl.cli.root import app
-from uavdsl.evaluate.runs import FIELDS, TIMING_FIELDS, without_timing
+from uavdsl.evaluate.runs import FIELDS, TIMING_FIELDS, RunSpec, without_timing
 from uavdsl.evaluate.store import default_store_path
 from uavdsl.evaluate.summary import COUNTING_RULE
 from uavdsl.evaluate.tables import read_rows
@@ -237,3 +237,19 @@ def test_an_unreliable_network_suite_is_evaluated_on_the_unreliable_network(
     (row,) = [json.loads(line) for line in out.read_text(encoding="utf-8").splitlines()]
     assert row["network"] == "unreliable"
     assert row["status"] in ("ok", "failed"), row
+
+
+def test_the_agents_budget_is_an_input_of_the_run_and_its_stops_are_counted(
+    runs: list[RunSpec], reference_rows: list[dict]
+) -> None:
+    from dataclasses import replace
+
+    from uavdsl.evaluate.runs import run_task
+
+    # The default budget leaves the run's key as it was, so older stores still resume.
+    assert all(r["budget_hits"] == 0 for r in reference_rows)
+    spec = next(s for s, r in zip(runs, reference_rows, strict=True) if r["explanations"])
+    assert replace(spec, budget=None).key == spec.key != replace(spec, budget=1).key
+    tight = run_task(replace(spec, budget=1))
+    assert tight["status"] == "ok" and tight["budget_hits"] > 0
+    assert tight["reproducible"] is True, "a budget hit does not depend on the machine"

@@ -53,6 +53,18 @@ def test_a_step_out_of_range_is_e909(mission: Path, tmp_path: Path, value: str) 
     assert "E909 --step must be an integer in 0..1000" in result.stderr
 
 
+@pytest.mark.parametrize("value", ["0", "-5", str(limits.MAX_BUDGET + 1), str(10**20)])
+@pytest.mark.parametrize("command", ["simulate", "evaluate"])
+def test_an_agents_budget_out_of_range_is_e909(
+    mission: Path, tmp_path: Path, command: str, value: str
+) -> None:
+    results = tmp_path / "r.csv"
+    args = {"simulate": ["simulate", mission], "evaluate": ["evaluate", mission, "-o", results]}
+    result = run(*args[command], "--budget", value, codes=(2,))
+    assert "E909 --budget must be a number of conflicts in 1..1000000000" in result.stderr
+    assert not results.exists()
+
+
 def test_values_in_range_still_work(mission: Path, tmp_path: Path) -> None:
     run("simulate", mission, "--seed", str(limits.MAX_SEED), "--time-limit", "5", codes=(0,))
     run("plan", mission, "--time-limit", "0.5", codes=(0,))

@@ -224,6 +224,15 @@ def evaluate_command(
             help="Seconds for each agent reasoning call (default: the simulator's).",
         ),
     ] = None,
+    budget: Annotated[
+        int | None,
+        typer.Option(
+            "--budget",
+            callback=options.budget,
+            metavar="CONFLICTS",
+            help="Solver conflicts for each agent reasoning call (default: the simulator's).",
+        ),
+    ] = None,
     store: Annotated[
         Path | None,
         typer.Option(
@@ -289,6 +298,7 @@ def evaluate_command(
         network=network,
         time_limit=time_limit,
         reasoning_limit=reasoning_limit,
+        budget=budget,
     )
     store_path = store if store is not None else default_store_path(output)
     try:

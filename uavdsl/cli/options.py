@@ -19,7 +19,7 @@ import typer
 from uavdsl import limits
 from uavdsl.cli.common import EXIT_CANNOT_RUN
 
-__all__ = ["seed", "time_limit", "step"]
+__all__ = ["seed", "time_limit", "step", "budget"]
 
 
 def _bad(param: typer.CallbackParam, value: object, rule: str) -> NoReturn:
@@ -48,4 +48,11 @@ def step(param: typer.CallbackParam, value: int | None) -> int | None:
     """``--step``: an integer in ``0..MAX_HORIZON``."""
     if value is not None and not 0 <= value <= limits.MAX_HORIZON:
         _bad(param, value, f"must be an integer in 0..{limits.MAX_HORIZON}")
+    return value
+
+
+def budget(param: typer.CallbackParam, value: int | None) -> int | None:
+    """The agents' ``--budget``: solver conflicts per reasoning call, in ``1..MAX_BUDGET``."""
+    if value is not None and not 1 <= value <= limits.MAX_BUDGET:
+        _bad(param, value, f"must be a number of conflicts in 1..{limits.MAX_BUDGET}")
     return value

@@ -76,9 +76,6 @@ def _cell(m: Metrics, row: str, target: str | None = None) -> str:
 WIDTH = 120
 """What the agent noticed and how it explains it share a line when it fits in this width."""
 
-MAX_BUDGET = 1_000_000_000
-"""The largest ``--budget``: clingo counts a solve limit in 32 bits."""
-
 WORLD_FACTS = ("event", "take", "handover", "delivery")
 """Story lines told on their step's line, after where the UAVs are."""
 
@@ -260,8 +257,7 @@ def simulate_command(
         int,
         typer.Option(
             "--budget",
-            min=1,
-            max=MAX_BUDGET,
+            callback=options.budget,
             metavar="CONFLICTS",
             help="Solver conflicts each reasoning call may use (deterministic: the same "
             "report on every machine; an explanation's dating gets a tenth).",

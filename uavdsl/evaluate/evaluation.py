@@ -112,6 +112,7 @@ def build_runs(
     network: str,
     time_limit: float | None,
     reasoning_limit: float | None = None,
+    budget: int | None = None,
 ) -> list[RunSpec]:
     """Every mission x strategy x seed x replan setting, in task order."""
     return [
@@ -124,6 +125,7 @@ def build_runs(
             network=network,
             time_limit=time_limit,
             reasoning_limit=reasoning_limit,
+            budget=budget,
         )
         for m in suite
         for s in strategies

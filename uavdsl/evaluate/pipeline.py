@@ -53,6 +53,8 @@ class Flight:
     explanations: int
     replans: int
     timeouts: int
+    budget_hits: int
+    """Reasoning calls their conflict budget stopped (reproducible, unlike timeouts)."""
     reproducible: bool
     seconds: float
 
@@ -128,9 +130,10 @@ def fly(
     seed: int,
     network: str,
     reasoning_limit: float | None = None,
+    budget: int | None = None,
 ) -> Flight:
     """Simulate ``mission_plan`` in the real world of ``mission`` with one agent per UAV."""
-    from uavdsl.runtime.simulation import DEFAULT_TIME_LIMIT, simulate
+    from uavdsl.runtime.simulation import DEFAULT_CONFLICTS, DEFAULT_TIME_LIMIT, simulate
 
     start = time.perf_counter()
     report = simulate(
@@ -140,18 +143,21 @@ def fly(
         seed=seed,
         time_limit=DEFAULT_TIME_LIMIT if reasoning_limit is None else reasoning_limit,
         network=_network(mission, network, seed),
+        conflicts=DEFAULT_CONFLICTS if budget is None else budget,
         jobs=1,  # an evaluation already runs one simulation per core
     )
     seconds = time.perf_counter() - start
     agents = report.agents.values()
     # Calls the wall-clock safety net stopped; any one makes the run not reproducible.
     timeouts = sum(1 for a in agents for c in a.calls if c.stopped_by == "wall-clock")
+    budget_hits = sum(1 for a in agents for c in a.calls if c.stopped_by == "budget")
     return Flight(
         length=report.metrics.length,
         staleness=report.metrics.staleness,
         explanations=sum(len(a.explanations) for a in agents),
         replans=sum(a.replans for a in agents),
         timeouts=timeouts,
+        budget_hits=budget_hits,
         reproducible=report.reproducible,
         seconds=seconds,
     )

@@ -47,6 +47,7 @@ FIELDS = (
     "explanations",
     "replans",
     "timeouts",
+    "budget_hits",
     "reproducible",
     "scripted_events",
     "error",
@@ -81,6 +82,8 @@ class RunSpec:
     """Seconds for the mission planner (``None``: no limit)."""
     reasoning_limit: float | None = None
     """Seconds for each reasoning call of an agent (``None``: the simulator's default)."""
+    budget: int | None = None
+    """Solver conflicts for each reasoning call of an agent (``None``: the simulator's default)."""
 
     @property
     def key(self) -> str:
@@ -91,9 +94,12 @@ def run_key(spec: RunSpec) -> str:
     """The run's identity in the results store: a hash of its inputs and the uavdsl version.
 
     The label is not part of it: the same text with the same parameters is the same run.
+    The default budget is left out, so stores written before ``budget`` existed still resume.
     """
     inputs = asdict(spec)
     del inputs["mission"]
+    if inputs["budget"] is None:
+        del inputs["budget"]
     inputs["uavdsl"] = __version__
     canonical = json.dumps(inputs, sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(canonical.encode("utf-8")).hexdigest()[:20]
@@ -157,6 +163,7 @@ def run_task(spec: RunSpec) -> dict[str, Any]:
                 status="no-plan",
                 scripted_events=events,
                 timeouts=int(outcome.timed_out),
+                budget_hits=0,
                 reproducible=not outcome.timed_out,
                 error=outcome.reason,
                 solve_seconds=_round(outcome.seconds),
@@ -169,6 +176,7 @@ def run_task(spec: RunSpec) -> dict[str, Any]:
             seed=spec.seed,
             network=network,
             reasoning_limit=spec.reasoning_limit,
+            budget=spec.budget,
         )
     except Exception as exc:  # a run's failure is its row, never the evaluation's
         return failed_row(spec, "error", f"{type(exc).__name__}: {exc}")
@@ -185,6 +193,7 @@ def run_task(spec: RunSpec) -> dict[str, Any]:
         explanations=flight.explanations,
         replans=flight.replans,
         timeouts=flight.timeouts + int(outcome.timed_out),
+        budget_hits=flight.budget_hits,
         reproducible=flight.reproducible and not outcome.timed_out,
         scripted_events=events,
         solve_seconds=_round(outcome.seconds),

@@ -32,6 +32,7 @@ _INTS = {
     "explanations",
     "replans",
     "timeouts",
+    "budget_hits",
     "scripted_events",
 }
 _BOOLS = {"replan", "optimal", "success", "reproducible"}

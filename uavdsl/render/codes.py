@@ -106,6 +106,7 @@ RULES: tuple[Rule, ...] = (
         explanation="`uavdsl/cli/options.py` checks every option's range in one place: "
         "`--seed` is an integer in 0..`MAX_SEED` (2^32 - 1), `--time-limit` a finite "
         "number of seconds greater than 0 and at most `MAX_TIME_LIMIT` (86400), `--step` "
-        "an integer in 0..`MAX_HORIZON`.",
+        "an integer in 0..`MAX_HORIZON`, the agents' `--budget` (`simulate`, `evaluate`) a "
+        "number of conflicts in 1..`MAX_BUDGET` (10^9).",
     ),
 )
