@@ -34,15 +34,17 @@ twice, the agents' plans not shared and shared (``share plans``), one after the
 other, and the ratio of their CPU times is printed (``--sharing`` runs one).
 ``--seeds 7,8,9`` generates each size with every seed given (the family, not one
 mission of it) and closes with the runs under 10 s per size; ``--sizes`` picks sizes.
-``--against FILE`` compares every run's course (all but its times) with the same run in
-an earlier ``agent-uavs.json``: the conflict budgets make it the same on any machine,
+``--budget N`` runs every reasoning call within N conflicts instead of the agents'
+default (results in ``agent-uavs-budget-N.json``). ``--against FILE`` compares every
+run's course (all but its times) with the same run in an earlier ``agent-uavs.json``:
+the conflict budgets make it the same on any machine,
 unless the wall-clock safety net fired in either run. It also prints the ratio of the
 CPU times, now against then, over the runs on the same course (the machine's drift)
 and over the changed ones, corrected by it: how a change of course is costed.
 
     python bench/bench_agents.py [--quick] [--budgets] [--functions N [--sharing on]] [--jobs N]
                                  [--uavs [--sharing S] [--seeds 7,8,...] [--sizes L,...]
-                                         [--against FILE]]
+                                         [--against FILE] [--budget N]]
                                  [--histories [--seeds 7,8,...] [--sizes L,...]]
 
 ``--histories`` instead builds, for every size of ``GRID`` (``--seeds``, ``--sizes``
@@ -343,10 +345,12 @@ def uav_grid(
     seeds: Sequence[int] = (GRID[0].seed,),
     sizes: Collection[str] | None = None,
     against: Path | None = None,
+    budget: int = CONFLICT_BUDGET,
 ) -> None:
     """The goal's map: every size of ``GRID`` (or those labelled in ``sizes``), generated
     with each of ``seeds``, on ``jobs`` threads (None: one per core), with the agents'
-    plans shared or not (``sharing``), one after the other per mission.
+    plans shared or not (``sharing``), one after the other per mission, every reasoning
+    call within ``budget`` conflicts.
 
     One seed measures one mission per size, and a run's course turns on every plan
     (a different plan, as good, meets different surprises): several seeds measure
@@ -362,7 +366,7 @@ def uav_grid(
         alone: float | None = None
         for shared in sharing:
             t0, c0 = time.perf_counter(), time.process_time()
-            report = simulate(mission, plan, jobs=jobs, share_plans=shared)
+            report = simulate(mission, plan, jobs=jobs, share_plans=shared, conflicts=budget)
             wall, cpu = time.perf_counter() - t0, time.process_time() - c0
             calls = [c for a in report.agents.values() for c in a.calls]
             anew, spared = announceable(report)
@@ -376,6 +380,8 @@ def uav_grid(
                 "cpu_s": round(cpu, 3),
                 "calls": len(calls),
                 "budget_hits": sum(1 for c in calls if c.stopped_by == "budget"),
+                "max_conflicts": max((c.conflicts for c in calls), default=0),
+                "longest_call_s": round(max((c.seconds for c in calls), default=0.0), 3),
                 "explanations": sum(len(a.explanations) for a in report.agents.values()),
                 "naming_a_partner_anew": anew,
                 "announceable": spared,
@@ -408,11 +414,13 @@ def uav_grid(
         if changed is not None:
             corrected = f", {changed / drift:.2f} corrected for the drift" if drift else ""
             print(f"CPU now / then: {changed:.2f} on the changed courses{corrected}")
-    # Only a run of every size, plans shared and not, replaces the family's file.
+    # Only a run of every size, plans shared and not, at the default budget, replaces the
+    # family's file; another budget has a file of its own.
     whole = sizes is None and len(sharing) == 2
-    out = ROOT / "bench" / "results" / ("agent-uavs.json" if whole else "agent-uavs-partial.json")
+    name = "agent-uavs" if budget == CONFLICT_BUDGET else f"agent-uavs-budget-{budget}"
+    out = ROOT / "bench" / "results" / (f"{name}.json" if whole else f"{name}-partial.json")
     out.parent.mkdir(parents=True, exist_ok=True)
-    doc = {"jobs": jobs, "seeds": list(seeds), "runs": rows}
+    doc = {"jobs": jobs, "seeds": list(seeds), "budget": budget, "runs": rows}
     out.write_text(json.dumps(doc, indent=2) + "\n")
 
 
@@ -466,7 +474,7 @@ def histories(seeds: Sequence[int], sizes: Collection[str] | None) -> None:
     out.write_text(json.dumps({"seeds": list(seeds), "histories": rows}, indent=2) + "\n")
 
 
-_TIMES = ("wall_s", "cpu_s")
+_TIMES = ("wall_s", "cpu_s", "longest_call_s")
 """The fields of a ``--uavs`` run that depend on the machine; every other field is its course."""
 
 
@@ -476,13 +484,15 @@ _Pair = tuple[Mapping[str, Any], Mapping[str, Any], list[str]]
 
 def _paired(earlier: Sequence[Mapping[str, Any]], rows: Sequence[Mapping[str, Any]]) -> list[_Pair]:
     """Each of ``rows`` with the same run in ``earlier`` (same mission, seed and sharing;
-    runs missing from ``earlier`` are left out) and the fields of its course that changed."""
+    runs missing from ``earlier`` are left out) and the fields of its course that changed
+    (a field that ``earlier`` did not record yet is not compared)."""
     by_run = {(r["mission"], r["seed"], r["share_plans"]): r for r in earlier}
     pairs = []
     for row in rows:
         old = by_run.get((row["mission"], row["seed"], row["share_plans"]))
         if old is not None:
-            pairs.append((old, row, [k for k in row if k not in _TIMES and old.get(k) != row[k]]))
+            changed = [k for k in row if k not in _TIMES and k in old and old[k] != row[k]]
+            pairs.append((old, row, changed))
     return pairs
 
 
@@ -583,6 +593,12 @@ def main() -> None:
         default=None,
         help="with --uavs: an earlier agent-uavs.json whose runs' courses to compare",
     )
+    parser.add_argument(
+        "--budget",
+        type=int,
+        default=CONFLICT_BUDGET,
+        help=f"with --uavs: conflicts per reasoning call (default {CONFLICT_BUDGET})",
+    )
     args = parser.parse_args()
     seeds = [int(s) for s in args.seeds.split(",")]
     sizes = None if args.sizes is None else set(args.sizes.split(","))
@@ -591,7 +607,7 @@ def main() -> None:
         return
     if args.uavs:
         sharing = {"off": (False,), "on": (True,), "both": (False, True)}[args.sharing]
-        uav_grid(args.jobs, sharing, seeds, sizes, args.against)
+        uav_grid(args.jobs, sharing, seeds, sizes, args.against, args.budget)
         return
     if args.budgets:
         budgets()
