@@ -86,3 +86,17 @@ def test_the_plans_predictions_are_compared_once_per_mission() -> None:
     [(strategy, length, staleness)] = summarize(rows).plans
     assert strategy == "aware" and length.pairs == 5
     assert round(length.change, 6) == -0.4 and round(staleness.change, 6) == -0.75
+
+
+def test_the_runs_line_counts_the_runs_that_depend_on_the_machine_or_met_their_budget() -> None:
+    rows = [_row(f"m{i}", "aware", True, 8, 1) for i in range(4)]
+    assert format_summary(summarize(rows)).splitlines()[0] == "4 runs"
+    rows[0].update(reproducible=False, budget_hits=0)
+    rows[1].update(reproducible=True, budget_hits=3)
+    rows[2].update(reproducible=False, budget_hits=1)
+    summary = summarize(rows)
+    assert (summary.not_reproducible, summary.budget_stopped) == (2, 2)
+    assert format_summary(summary).splitlines()[0] == (
+        "4 runs (2 not reproducible: a wall-clock limit fired; "
+        "2 with reasoning calls stopped by their conflict budget (--budget))"
+    )

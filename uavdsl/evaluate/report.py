@@ -29,6 +29,7 @@ from uavdsl.evaluate.summary import (
     arm_of,
     changes_table,
     plans_table,
+    runs_text,
     summarize,
     summary_table,
 )
@@ -196,7 +197,7 @@ def render_report(
         images.append(("claim", "The paper's claim next to the measured change", claim))
     files: dict[str, bytes] = {}
     parts: list[tuple[str, Any]] = []  # ("h2", text), ("p", text), ("table", t), ("img", ...)
-    parts.append(("p", f"{overall.runs} runs from {source}."))
+    parts.append(("p", f"{runs_text(overall)} from {source}."))
     parts.append(("p", overall.rule))
     parts.append(("h2", "The paper's claim"))
     parts.extend(("li", line) for line in _claim_text(overall))

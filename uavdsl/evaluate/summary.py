@@ -37,6 +37,7 @@ __all__ = [
     "Summary",
     "arm_of",
     "summarize",
+    "runs_text",
 ]
 
 COUNTING_RULE = (
@@ -128,6 +129,11 @@ class Summary:
     """Per strategy: the change of its plans' predicted length and staleness against the
     unaware plans' (what the planners promise, before the real world has a say)."""
     rule: str = COUNTING_RULE
+    not_reproducible: int = 0
+    """Runs in which a wall-clock limit fired: they may differ on another machine."""
+    budget_stopped: int = 0
+    """Runs with reasoning calls that their conflict budget stopped (reproducible, but
+    those answers were not proven best)."""
 
 
 def _mean(values: Sequence[float]) -> float | None:
@@ -216,7 +222,14 @@ def summarize(rows: Iterable[Mapping[str, Any]]) -> Summary:
                 changes=tuple(changes),
             )
         )
-    return Summary(arms=tuple(out), runs=len(rows), plans=_plan_changes(rows))
+    return Summary(
+        arms=tuple(out),
+        runs=len(rows),
+        plans=_plan_changes(rows),
+        not_reproducible=sum(1 for r in rows if r.get("reproducible") is False),
+        # Rows of stores written before the column existed have no budget_hits.
+        budget_stopped=sum(1 for r in rows if (r.get("budget_hits") or 0) > 0),
+    )
 
 
 def _plan_changes(rows: Sequence[Mapping[str, Any]]) -> tuple[tuple[str, Change, Change], ...]:
@@ -310,10 +323,23 @@ def plans_table(summary: Summary) -> list[list[str]]:
     return table
 
 
+def runs_text(summary: Summary) -> str:
+    """``40 runs``, and how many of them depend on the machine or hold unproven answers."""
+    notes = []
+    if summary.not_reproducible:
+        notes.append(f"{summary.not_reproducible} not reproducible: a wall-clock limit fired")
+    if summary.budget_stopped:
+        notes.append(
+            f"{summary.budget_stopped} with reasoning calls stopped by their conflict budget"
+            " (--budget)"
+        )
+    return f"{summary.runs} runs" + (f" ({'; '.join(notes)})" if notes else "")
+
+
 def format_summary(summary: Summary) -> str:
     """The text printed by ``uavdsl evaluate`` after the runs."""
     lines = [
-        f"{summary.runs} runs",
+        runs_text(summary),
         format_table(summary_table(summary)),
         "",
         "change of the mean against the baselines, 95% CI, n = pairs where both succeeded:",
