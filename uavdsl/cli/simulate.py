@@ -101,7 +101,7 @@ def _outcome_line(report: SimulationReport) -> str:
 
 def _budget_lines(report: SimulationReport) -> list[str]:
     """How many reasoning calls their conflict budget stopped, and the ways out."""
-    stopped = sum(c.stopped_by == "budget" for a in report.agents.values() for c in a.calls)
+    stopped = sum(a.budget_hits for a in report.agents.values())
     if not stopped:
         return []
     budget = report.budget

@@ -148,16 +148,13 @@ def fly(
     )
     seconds = time.perf_counter() - start
     agents = report.agents.values()
-    # Calls the wall-clock safety net stopped; any one makes the run not reproducible.
-    timeouts = sum(1 for a in agents for c in a.calls if c.stopped_by == "wall-clock")
-    budget_hits = sum(1 for a in agents for c in a.calls if c.stopped_by == "budget")
     return Flight(
         length=report.metrics.length,
         staleness=report.metrics.staleness,
         explanations=sum(len(a.explanations) for a in agents),
         replans=sum(a.replans for a in agents),
-        timeouts=timeouts,
-        budget_hits=budget_hits,
+        timeouts=sum(a.timeouts for a in agents),
+        budget_hits=sum(a.budget_hits for a in agents),
         reproducible=report.reproducible,
         seconds=seconds,
     )

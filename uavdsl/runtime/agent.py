@@ -187,6 +187,17 @@ class AgentReport:
     def replans(self) -> int:
         return len(self.plans)
 
+    @property
+    def budget_hits(self) -> int:
+        """Reasoning calls that their conflict budget stopped (the same on every machine)."""
+        return sum(1 for c in self.calls if c.stopped_by == "budget")
+
+    @property
+    def timeouts(self) -> int:
+        """Reasoning calls that the wall-clock safety net stopped (each makes a run not
+        reproducible)."""
+        return sum(1 for c in self.calls if c.stopped_by == "wall-clock")
+
     def to_dict(self) -> dict[str, object]:
         return {
             "replans": self.replans,
@@ -194,8 +205,8 @@ class AgentReport:
             "plans": [p.to_dict() for p in self.plans],
             "notes": [{"step": s, "note": n} for s, n in self.notes],
             "done_at": self.done_at,
-            "timeouts": sum(1 for c in self.calls if c.stopped_by == "wall-clock"),
-            "budget_hits": sum(1 for c in self.calls if c.stopped_by == "budget"),
+            "timeouts": self.timeouts,
+            "budget_hits": self.budget_hits,
             "budget_steps": sorted({c.step for c in self.calls if c.stopped_by == "budget"}),
             "timeout_steps": sorted({c.step for c in self.calls if c.stopped_by == "wall-clock"}),
         }
@@ -203,7 +214,7 @@ class AgentReport:
     @property
     def reproducible(self) -> bool:
         """No reasoning call of this agent was stopped by the wall-clock safety net."""
-        return all(c.stopped_by != "wall-clock" for c in self.calls)
+        return self.timeouts == 0
 
 
 class BlindAgent:
