@@ -97,6 +97,6 @@ def test_the_runs_line_counts_the_runs_that_depend_on_the_machine_or_met_their_b
     summary = summarize(rows)
     assert (summary.not_reproducible, summary.budget_stopped) == (2, 2)
     assert format_summary(summary).splitlines()[0] == (
-        "4 runs (2 not reproducible: a wall-clock limit fired; "
-        "2 with reasoning calls stopped by their conflict budget (--budget))"
+        "4 runs; 2 not reproducible (a wall-clock limit fired); "
+        "2 with reasoning calls stopped by their conflict budget (--budget)"
     )

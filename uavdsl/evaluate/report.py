@@ -29,7 +29,7 @@ from uavdsl.evaluate.summary import (
     arm_of,
     changes_table,
     plans_table,
-    runs_text,
+    run_notes,
     summarize,
     summary_table,
 )
@@ -197,7 +197,9 @@ def render_report(
         images.append(("claim", "The paper's claim next to the measured change", claim))
     files: dict[str, bytes] = {}
     parts: list[tuple[str, Any]] = []  # ("h2", text), ("p", text), ("table", t), ("img", ...)
-    parts.append(("p", f"{runs_text(overall)} from {source}."))
+    parts.append(
+        ("p", "; ".join([f"{overall.runs} runs from {source}", *run_notes(overall)]) + ".")
+    )
     parts.append(("p", overall.rule))
     parts.append(("h2", "The paper's claim"))
     parts.extend(("li", line) for line in _claim_text(overall))

@@ -37,7 +37,7 @@ __all__ = [
     "Summary",
     "arm_of",
     "summarize",
-    "runs_text",
+    "run_notes",
 ]
 
 COUNTING_RULE = (
@@ -323,23 +323,23 @@ def plans_table(summary: Summary) -> list[list[str]]:
     return table
 
 
-def runs_text(summary: Summary) -> str:
-    """``40 runs``, and how many of them depend on the machine or hold unproven answers."""
+def run_notes(summary: Summary) -> list[str]:
+    """How many runs depend on the machine or hold unproven answers (none: an empty list)."""
     notes = []
     if summary.not_reproducible:
-        notes.append(f"{summary.not_reproducible} not reproducible: a wall-clock limit fired")
+        notes.append(f"{summary.not_reproducible} not reproducible (a wall-clock limit fired)")
     if summary.budget_stopped:
         notes.append(
             f"{summary.budget_stopped} with reasoning calls stopped by their conflict budget"
             " (--budget)"
         )
-    return f"{summary.runs} runs" + (f" ({'; '.join(notes)})" if notes else "")
+    return notes
 
 
 def format_summary(summary: Summary) -> str:
     """The text printed by ``uavdsl evaluate`` after the runs."""
     lines = [
-        runs_text(summary),
+        "; ".join([f"{summary.runs} runs", *run_notes(summary)]),
         format_table(summary_table(summary)),
         "",
         "change of the mean against the baselines, 95% CI, n = pairs where both succeeded:",
