@@ -86,7 +86,7 @@ from uavdsl.checks.api import load_checked  # noqa: E402
 from uavdsl.model import Event, Mission  # noqa: E402
 from uavdsl.plan import Plan  # noqa: E402
 from uavdsl.runtime.agent import Agent, brief  # noqa: E402
-from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET, MOVES_BUDGET  # noqa: E402
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET, MOVES_BUDGET  # noqa: E402
 from uavdsl.runtime.report import SimulationReport  # noqa: E402
 from uavdsl.runtime.simulation import available_cores, simulate  # noqa: E402
 from uavdsl.runtime.truth import GroundTruth  # noqa: E402
@@ -209,8 +209,8 @@ def budgets() -> None:
                 if c.conflicts >= worst[c.function][0]:
                     worst[c.function] = (c.conflicts, path.stem)
     print(
-        f"conflict budget per call: {CONFLICT_BUDGET} (the dating: {DATING_BUDGET}; "
-        f"compute_plan's fewest moves in one call: {MOVES_BUDGET})"
+        f"conflict budget per call: {CONFLICT_BUDGET} "
+        f"(compute_plan's fewest moves in one call: {MOVES_BUDGET})"
     )
     print("function | max conflicts | mission")
     for function, (n, where) in sorted(worst.items()):
@@ -219,7 +219,6 @@ def budgets() -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     doc = {
         "budget": CONFLICT_BUDGET,
-        "dating_budget": DATING_BUDGET,
         "moves_budget": MOVES_BUDGET,
         "max_conflicts": {f: w[0] for f, w in sorted(worst.items())},
     }

@@ -8,7 +8,7 @@ build it, up to ``--limit`` conflicts (far beyond the agents' budgets), which
 tells:
 
 - how many conflicts each call needs to prove its optimum, against the
-  budget it has (``CONFLICT_BUDGET``, ``DATING_BUDGET``), and so which calls a
+  budget it has (``CONFLICT_BUDGET``), and so which calls a
   larger budget would finish and at what cost;
 - with ``--strategy`` or ``--clingo``, whether another optimization strategy or
   solver option proves them with fewer conflicts (compare its summary with a
@@ -88,7 +88,7 @@ def _captured(into: list[Call]) -> Iterator[None]:
                     now,
                     stats.conflicts,
                     stats.status,
-                    self.budget(function),
+                    self.conflicts,
                     snapshot,
                     tuple(want.items()),
                 )

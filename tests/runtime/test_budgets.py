@@ -15,7 +15,7 @@ import pytest
 from tests.runtime.conftest import bundled
 from uavdsl.runtime.agent import Agent, Decision, brief
 from uavdsl.runtime.observation import Observation
-from uavdsl.runtime.reasoning import CONFLICT_BUDGET, DATING_BUDGET, Reasoner, _Result
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET, Reasoner, _Result
 from uavdsl.runtime.report import trace_lines
 from uavdsl.runtime.simulation import simulate
 
@@ -64,9 +64,9 @@ def test_the_bundled_missions_never_hit_the_budget_and_every_call_counts_its_con
     calls = [c for a in report.agents.values() for c in a.calls]
     assert calls and all(c.stopped_by is None for c in calls)
     assert max(c.conflicts for c in calls) < CONFLICT_BUDGET // 10
-    # The explanation's dating has a budget of its own, far below the others'.
+    # The explanation's dating, its second call, needs far less still.
     dating = [c.conflicts for c in calls if c.function == "date"]
-    assert dating and max(dating) < DATING_BUDGET // 10
+    assert dating and max(dating) < CONFLICT_BUDGET // 100
     assert report.to_dict()["reproducible"] is True
     # Each call's time holds its program's preparation, which precedes the search.
     assert all(0 < c.prepare_seconds < c.seconds for c in calls)
@@ -88,12 +88,8 @@ def test_a_tiny_budget_stops_calls_the_same_way_every_time_and_says_so():
     assert any("hit its conflict budget (1)" in n for n in notes)
 
 
-def test_the_dating_gets_a_tenth_of_the_budget_and_a_budget_below_one_conflict_is_refused():
+def test_a_budget_below_one_conflict_is_refused():
     mission, plan = bundled("uav_divert")
-    assert DATING_BUDGET == CONFLICT_BUDGET // 10
-    reasoner = Agent(brief(mission, plan, "u1"), conflicts=95).reasoner
-    assert (reasoner.budget("explain"), reasoner.budget("date")) == (95, 9)
-    assert Agent(brief(mission, plan, "u1"), conflicts=5).reasoner.budget("date") == 1
     with pytest.raises(ValueError, match="at least 1 conflict"):
         simulate(mission, plan, conflicts=0)
 
@@ -140,6 +136,19 @@ def test_an_optimization_is_optimal_only_when_its_search_ran_to_the_end(budget, 
     assert call.status == status and call.stopped_by == stopped_by
     if stopped_by:
         assert call.conflicts >= budget
+
+
+def test_the_dating_of_an_explanation_has_the_whole_budget_like_every_call():
+    # _TWO_LEVELS needs about 3 800 conflicts: more than a tenth of 10 000, which the
+    # dating once had, and less than the whole.
+    mission, plan = bundled("uav_divert")
+    reasoner = Agent(brief(mission, plan, "u1"), conflicts=10_000).reasoner
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], _TWO_LEVELS)
+    ctl.ground([("base", [])])
+    result = reasoner._run(ctl, "date", 0, True, time.perf_counter(), 0.0)
+    assert result.status == "optimum" and reasoner.calls[-1].stopped_by is None
+    assert reasoner.calls[-1].conflicts > 10_000 // 10
 
 
 def _first_new_plan(monkeypatch, mission, plan) -> tuple[Reasoner, int, str]:

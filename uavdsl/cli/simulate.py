@@ -260,7 +260,7 @@ def simulate_command(
             callback=options.budget,
             metavar="CONFLICTS",
             help="Solver conflicts each reasoning call may use (deterministic: the same "
-            "report on every machine; an explanation's dating gets a tenth).",
+            "report on every machine).",
         ),
     ] = DEFAULT_CONFLICTS,
     time_limit: Annotated[

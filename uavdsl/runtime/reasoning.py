@@ -56,8 +56,6 @@ from uavdsl.runtime.radio.channel import lossy_spots
 __all__ = [
     "AGENT_MODULE",
     "CONFLICT_BUDGET",
-    "DATING_BUDGET",
-    "DATING_SHARE",
     "MOVES_BUDGET",
     "SAFETY_NET_SECONDS",
     "CallStats",
@@ -87,21 +85,13 @@ this budget is one the bundled missions never make. On the bench's generated mis
 of 81 to 144 locations with 4 UAVs a run has 0 to 3 calls that meet it: diagnoses of
 long histories in which several UAVs are explained as unpredictable. A call stopped by
 it ends the same way on every machine and under any load: its best answer so far is
-used, as after a wall-clock timeout, and the run stays reproducible."""
+used, as after a wall-clock timeout, and the run stays reproducible.
 
-DATING_SHARE = 10
-"""explain's second call, which only dates the events found, may use a tenth of the
-conflicts a call may use (``DATING_BUDGET`` under the default ``CONFLICT_BUDGET``).
-
-The dates make the story canonical but change no event, so they get a budget of
-their own, well below ``CONFLICT_BUDGET``: on the bench's 144-location mission a
-run's dating calls once needed 49 835 conflicts in all, most in a few calls
-about several UAVs explained as unpredictable over long histories. Stopped by it,
-the dates are the best found so far (still an explanation with the fewest events),
-and the story says so at that step."""
-
-DATING_BUDGET = CONFLICT_BUDGET // DATING_SHARE
-"""The dating's conflicts under the default budget: 2 000."""
+Every call has the same budget, the dating of an explanation included. The dating once
+had a tenth of it, since the dates change no event; but its stops were budget hits like
+any other, and with the whole budget the bench's six 144-location runs without shared
+plans meet their budgets 8 times instead of 11, for the same CPU (docs/performance.md,
+"A larger budget")."""
 
 MOVES_BUDGET = 2_000
 """Conflicts allowed to compute_plan's one-call search for the plan with the fewest moves
@@ -695,7 +685,7 @@ class Reasoner:
         config.solve.opt_mode = "opt" if optimize else "ignore"  # type: ignore[union-attr]
         config.solver.opt_strategy = _OPT_STRATEGY  # type: ignore[union-attr]
         ctl.configuration.solve.models = 0 if optimize else 1  # type: ignore[union-attr]
-        budget = min(self.conflicts, MOVES_BUDGET) if tie_break else self.budget(function)
+        budget = min(self.conflicts, MOVES_BUDGET) if tie_break else self.conflicts
         config.solve.solve_limit = f"{budget},umax"  # type: ignore[union-attr]
         found: list[tuple[tuple[clingo.Symbol, ...], tuple[int, ...]]] = []
         stopped_early = False
@@ -748,15 +738,11 @@ class Reasoner:
         """How the last call was stopped, in words (for the agents' notes)."""
         return self.stop_words(self.calls[-1] if self.calls else None)
 
-    def budget(self, function: str) -> int:
-        """The conflicts a call of ``function`` may use; the dating's is a tenth of the others'."""
-        return max(1, self.conflicts // DATING_SHARE) if function == "date" else self.conflicts
-
     def stop_words(self, call: CallStats | None) -> str:
         """How ``call`` was stopped, in words."""
         stopped = call.stopped_by if call is not None else None
         if stopped == "budget" and call is not None:
-            return f"hit its conflict budget ({self.budget(call.function)})"
+            return f"hit its conflict budget ({self.conflicts})"
         if stopped == "wall-clock":
             return f"hit the wall-clock safety net of {self.time_limit:g} s"
         return "ended"
