@@ -81,9 +81,10 @@ CONFLICT_BUDGET = 20_000
 
 Measured on the bundled missions (``python bench/bench_agents.py --budgets``): no call
 needs more than 736 conflicts (relay_failure_geo's compute_plan), so a call that meets
-this budget is one the bundled missions never make. On the bench's generated missions
-of 81 to 144 locations with 4 UAVs a run has 0 to 3 calls that meet it: diagnoses of
-long histories in which several UAVs are explained as unpredictable. A call stopped by
+this budget is one the bundled missions never make. On the bench's family of generated
+missions (49 to 144 locations, 3 and 4 UAVs) only runs without shared plans meet it,
+9 calls in 60 runs: diagnoses of long histories in which several UAVs are explained as
+unpredictable, and at 144 locations plans that are long tours. A call stopped by
 it ends the same way on every machine and under any load: its best answer so far is
 used, as after a wall-clock timeout, and the run stays reproducible.
 
