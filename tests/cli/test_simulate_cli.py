@@ -233,3 +233,9 @@ def test_the_budget_is_the_conflicts_of_each_reasoning_call_and_the_report_says_
     assert "budget" not in runner.invoke(app, ["simulate", mission]).output
     blind = runner.invoke(app, ["simulate", mission, "--no-replan", "--format", "json"])
     assert json.loads(blind.output)["budget"] is None
+
+
+def test_one_call_stopped_by_its_budget_is_told_in_the_singular():
+    mission = str(MISSIONS / "blocked_corridor.mission")
+    r = runner.invoke(app, ["simulate", mission, "--budget", "2"])
+    assert "1 reasoning call stopped at its budget of 2 conflicts, told at its step:" in r.output

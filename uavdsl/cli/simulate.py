@@ -111,7 +111,8 @@ def _budget_lines(report: SimulationReport) -> list[str]:
     ways = "a larger --budget lets them finish"
     if not report.share_plans:
         ways += "; shared plans (--share-plans) often avoid them"
-    told = f"{calls} stopped at {their} budget of {conflicts}, told at {their} steps:"
+    steps = "its step" if stopped == 1 else "their steps"
+    told = f"{calls} stopped at {their} budget of {conflicts}, told at {steps}:"
     return [told, f"  {ways}"]
 
 
