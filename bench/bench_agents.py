@@ -37,10 +37,10 @@ mission of it) and closes with the runs under 10 s per size; ``--sizes`` picks s
 ``--budget N`` runs every reasoning call within N conflicts instead of the agents'
 default (results in ``agent-uavs-budget-N.json``). ``--against FILE`` compares every
 run's course (all but its times) with the same run in an earlier ``agent-uavs.json``:
-the conflict budgets make it the same on any machine,
-unless the wall-clock safety net fired in either run. It also prints the ratio of the
-CPU times, now against then, over the runs on the same course (the machine's drift)
-and over the changed ones, corrected by it: how a change of course is costed.
+the conflict budgets make it the same on any machine, unless the wall-clock safety net
+fired in either run. It also prints the ratio of the CPU times, now against then, over
+the runs on the same course (the machine's drift) and over the changed ones, corrected
+by it: how a change of course is costed.
 
     python bench/bench_agents.py [--quick] [--budgets] [--functions N [--sharing on]] [--jobs N]
                                  [--uavs [--sharing S] [--seeds 7,8,...] [--sizes L,...]
@@ -172,8 +172,8 @@ def _run(
         "explain_replan_p95_ms": round(1000 * _percentile(replans, 0.95), 1),
         "max_conflicts": max((c.conflicts for c in calls), default=0),
         "initial_ground_s": round(sum(a.ground_seconds for a in report.agents.values()), 3),
-        "budget_hits": sum(1 for c in calls if c.stopped_by == "budget"),
-        "timeouts": sum(1 for c in calls if c.stopped_by == "wall-clock"),
+        "budget_hits": sum(a.budget_hits for a in report.agents.values()),
+        "timeouts": sum(a.timeouts for a in report.agents.values()),
         "reproducible": report.reproducible,
     }
 
@@ -378,7 +378,7 @@ def uav_grid(
                 "wall_s": round(wall, 3),
                 "cpu_s": round(cpu, 3),
                 "calls": len(calls),
-                "budget_hits": sum(1 for c in calls if c.stopped_by == "budget"),
+                "budget_hits": sum(a.budget_hits for a in report.agents.values()),
                 "max_conflicts": max((c.conflicts for c in calls), default=0),
                 "longest_call_s": round(max((c.seconds for c in calls), default=0.0), 3),
                 "explanations": sum(len(a.explanations) for a in report.agents.values()),
