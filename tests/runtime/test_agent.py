@@ -8,7 +8,7 @@ from pathlib import Path
 
 import uavdsl.runtime.agent as agent_module
 import uavdsl.runtime.reasoning as reasoning_module
-from tests.support.missions import tiny_mission
+from tests.support.missions import tiny_mission, watched_line
 from uavdsl.model import Event
 from uavdsl.plan import Metrics, Plan
 from uavdsl.runtime.agent import Agent, brief
@@ -129,20 +129,6 @@ def test_goal_achieved_only_when_the_base_has_every_picture():
         world.advance({"u1": path[min(s + 1, 6)]})
 
 
-def _two_uavs(events):
-    """u2 flies east along the line; u1 stays at the base and watches (sensing range 1)."""
-    return tiny_mission(
-        targets={"t1": (4, 0)},
-        uavs={"u1": "hb", "u2": "hb"},
-        locations=[(x, 0) for x in range(5)],
-        radio_range=1,
-        move_range=1,
-        sensing_range=1,
-        horizon=8,
-        events=events,
-    )
-
-
 def _watch(mission, steps):
     plan_paths = {"u1": ((0, 0),), "u2": tuple((x, 0) for x in range(5))}
     world = GroundTruth(mission)
@@ -156,13 +142,13 @@ def _watch(mission, steps):
 
 
 def test_a_uav_that_stopped_is_preferred_to_one_that_moved_unpredictably():
-    decisions = _watch(_two_uavs([Event(0, "abort", ("u2",))]), 2)
+    decisions = _watch(watched_line([Event(0, "abort", ("u2",))]), 2)
     # u2 should have been at (1, 0) at step 1, next to u1: it is still at the base.
     assert decisions[1].explanation == ("aborted(u2)",)
 
 
 def test_a_uav_seen_where_the_plan_never_takes_it_moved_unpredictably():
-    decisions = _watch(_two_uavs([Event(1, "divert", ("u2",), place=(0, 0))]), 3)
+    decisions = _watch(watched_line([Event(1, "divert", ("u2",), place=(0, 0))]), 3)
     explained = [d.explanation for d in decisions if d.explanation]
     assert explained and explained[0] == ("unpredictable(u2)",)
 
@@ -335,7 +321,7 @@ def test_a_new_plan_starts_from_the_state_now_and_reports_steps_of_the_mission()
 
 
 def test_after_an_abort_the_new_plan_does_not_count_on_the_uav_that_stopped():
-    decisions = _watch(_two_uavs([Event(0, "abort", ("u2",))]), 2)
+    decisions = _watch(watched_line([Event(0, "abort", ("u2",))]), 2)
     assert decisions[1].explanation == ("aborted(u2)",) and decisions[1].replanned
     # u2 was to take t1 at (4, 0); it stays at the base, so u1 flies there itself.
     assert decisions[1].plan is not None and (4, 0) in decisions[1].plan

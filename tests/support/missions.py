@@ -112,6 +112,21 @@ def line_mission(
     )
 
 
+def watched_line(events: Iterable[Event] = ()) -> Mission:
+    """u2 flies east along a line of five locations; u1 stays at the base and watches
+    (sensing range 1, radio range 1): what u1 sees of u2 is what its diagnoses explain."""
+    return tiny_mission(
+        targets={"t1": (4, 0)},
+        uavs={"u1": "hb", "u2": "hb"},
+        locations=[(x, 0) for x in range(5)],
+        radio_range=1,
+        move_range=1,
+        sensing_range=1,
+        horizon=8,
+        events=events,
+    )
+
+
 BRIDGE_LINE = """\
 mission bridge_line
 radio range 2
