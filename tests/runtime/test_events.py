@@ -48,6 +48,15 @@ def test_an_event_is_dated_as_late_as_the_observations_allow(runs):
     assert (explanation.step, explanation.occurrences) == (5, ("o(aborted(u2),3)",))
 
 
+def test_an_unpredictable_partner_is_dated_as_late_as_the_observations_allow(runs):
+    smart, _ = runs["uav_divert"]
+    # The diagnosis' first call hypothesizes an onset only at step 0 (agent.lp: it
+    # covers every later one); the dating gives it the latest step the observations
+    # allow: u1 flew its plan until step 3, where u2 last saw it on course.
+    [explanation] = smart.agents["u2"].explanations
+    assert (explanation.step, explanation.occurrences) == (4, ("o(unpredictable(u1),3)",))
+
+
 def test_a_lost_uav_is_explained_and_the_mission_still_succeeds(runs):
     smart, blind = runs["uav_lost"]
     explained = _hypotheses(smart, "u2")

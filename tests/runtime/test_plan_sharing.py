@@ -13,17 +13,19 @@ import clingo
 import pytest
 
 from tests.runtime.conftest import bundled
+from tests.support.missions import watched_line
 from uavdsl.checks.lint import earliest_arrival
 from uavdsl.compile.terms import name_term, point_term
 from uavdsl.render.trace import parse_trace
 from uavdsl.runtime.agent import Decision
 from uavdsl.runtime.observation import Observation, ToldPlan
-from uavdsl.runtime.reasoning import Reasoner
+from uavdsl.runtime.reasoning import Hypothesis, Reasoner
 from uavdsl.runtime.report import SimulationReport, trace_lines
 from uavdsl.runtime.routes import shortest_path
 from uavdsl.runtime.sharing import PlanBoard, yields_to
 from uavdsl.runtime.simulation import simulate
 from uavdsl.runtime.story import report_story, story
+from uavdsl.runtime.truth import GroundTruth
 
 MISSION_PLAN = {"u1": ((0, 0), (1, 0), (2, 0)), "u2": ((5, 5), (5, 4)), "u3": ((9, 9),)}
 ALONE: dict[str, set[str]] = {}
@@ -146,6 +148,28 @@ def test_an_agent_expects_a_partner_where_its_told_plan_says_even_at_full_speed_
         for s, p in enumerate(path)
     }
     assert expected <= set(model.symbols)
+
+
+def test_a_partner_that_leaves_the_plan_it_told_is_explained_as_unpredictable_since():
+    # u1 watches from the base (sensing range 1) as u2 flies east along a line. At
+    # step 1 u2 tells it will stay at (1, 0), but flies on: at step 2 it is not
+    # there. A told plan ends whatever u2 was believed to do before it, so only an
+    # onset at or after the step of the plan explains this (agent.lp hypothesizes
+    # one at each step a partner told a plan, not only at step 0).
+    mission = watched_line()
+    east = tuple((x, 0) for x in range(5))
+    reasoner = Reasoner(mission, "u1", {"u1": ((0, 0),), "u2": east}, share_plans=True)
+    world = GroundTruth(mission)
+    for step in range(3):
+        reasoner.observe(world.observe("u1"))
+        if step == 1:
+            reasoner.hear(ToldPlan("u2", 1, ((1, 0),)))
+        reasoner.record(step, None)
+        world.advance({"u2": east[step + 1]})
+    assert reasoner.consistent(2) is False
+    explanation = reasoner.explain(2)
+    assert explanation is not None and explanation.optimal
+    assert explanation.hypotheses == (Hypothesis("unpredictable(u2)", 1),)
 
 
 @pytest.fixture(scope="module")

@@ -82,9 +82,9 @@ CONFLICT_BUDGET = 20_000
 Measured on the bundled missions (``python bench/bench_agents.py --budgets``): no call
 needs more than 736 conflicts (relay_failure_geo's compute_plan), so a call that meets
 this budget is one the bundled missions never make. On the bench's family of generated
-missions (49 to 144 locations, 3 and 4 UAVs) only runs without shared plans meet it,
-9 calls in 60 runs: diagnoses of long histories in which several UAVs are explained as
-unpredictable, and at 144 locations plans that are long tours. A call stopped by
+missions (49 to 144 locations, 3 and 4 UAVs) only runs at 144 locations without shared
+plans meet it, 6 calls in 60 runs: plans that are long tours, and diagnoses of long
+histories in which several UAVs are explained as unpredictable. A call stopped by
 it ends the same way on every machine and under any load: its best answer so far is
 used, as after a wall-clock timeout, and the run stays reproducible.
 

@@ -85,7 +85,21 @@ dated(unpredictable(V)) :- other(V).
 % o(aborted(V),S): V stops executing the mission plan at S and stays.
 { o(aborted(V),t-1) } :- other(V), explaining(t-1).
 % o(unpredictable(V),S): from S on, V moves as it pleases.
-{ o(unpredictable(V),t-1) } :- other(V), explaining(t-1).
+% The first call of a diagnosis (not dating) chooses which events occur, and
+% for that an onset at the start of the history (step 0) serves as well as
+% any later one: a UAV that moves as it pleases from step 0 may also fly the
+% mission plan until S, and the diagnosis counts the event, not its date. So
+% that call hypothesizes V's onset only at step 0, or, with plan sharing, at
+% a step A at which V told a plan (told_from(V,A) ends its unpredictability,
+% so an onset after A is no longer covered by one before it). The dating then
+% gives the event its latest date, as every other. One soft literal per UAV
+% instead of one per step for the core-guided proof: the bench's family of
+% 60 runs meets its budget 6 times instead of 9 (2 diagnoses stop instead
+% of 5), for about the same solver work; no bundled story changes
+% (docs/performance.md, "An onset at step 0").
+{ o(unpredictable(V),t-1) } :- other(V), explaining(t-1), dating.
+{ o(unpredictable(V),t-1) } :- other(V), explaining(t-1), not dating, t = 1.
+{ o(unpredictable(V),t-1) } :- other(V), explaining(t-1), not dating, told_from(V,t-1).
 
 #external explaining(t-1).
 #external accepted(break(N),t-1) : node(N).
