@@ -150,21 +150,26 @@ def test_an_agent_expects_a_partner_where_its_told_plan_says_even_at_full_speed_
     assert expected <= set(model.symbols)
 
 
-def _watching(told: ToldPlan, truth: tuple[tuple[int, int], ...]) -> Reasoner:
-    """u1's reasoner on the watched line once u2 has been at ``truth`` (from step 1 on),
-    with the plan ``told`` heard at its step."""
+def _explained(told: ToldPlan, truth: tuple[tuple[int, int], ...]) -> tuple[Hypothesis, ...]:
+    """The proven explanation u1 finds on the watched line once u2 has been at ``truth``
+    (from step 1 on), with the plan ``told`` heard at its step: u1's last observation
+    must contradict what it expected."""
     mission = watched_line()
     east = tuple((x, 0) for x in range(5))
     reasoner = Reasoner(mission, "u1", {"u1": ((0, 0),), "u2": east}, share_plans=True)
     world = GroundTruth(mission)
-    for step in range(len(truth) + 1):
+    now = len(truth)
+    for step in range(now + 1):
         reasoner.observe(world.observe("u1"))
         if step == told.step:
             reasoner.hear(told)
         reasoner.record(step, None)
-        if step < len(truth):
+        if step < now:
             world.advance({"u2": truth[step]})
-    return reasoner
+    assert reasoner.consistent(now) is False
+    explanation = reasoner.explain(now)
+    assert explanation is not None and explanation.optimal
+    return explanation.hypotheses
 
 
 def test_a_partner_that_leaves_the_plan_it_told_is_explained_as_unpredictable_since():
@@ -173,24 +178,30 @@ def test_a_partner_that_leaves_the_plan_it_told_is_explained_as_unpredictable_si
     # there. A told plan ends whatever u2 was believed to do before it, so only an
     # onset at or after the step of the plan explains this (agent.lp hypothesizes
     # one at each step a partner told a plan, not only at step 0).
-    reasoner = _watching(ToldPlan("u2", 1, ((1, 0),)), ((1, 0), (2, 0)))
-    assert reasoner.consistent(2) is False
-    explanation = reasoner.explain(2)
-    assert explanation is not None and explanation.optimal
-    assert explanation.hypotheses == (Hypothesis("unpredictable(u2)", 1),)
+    told = ToldPlan("u2", 1, ((1, 0),))
+    assert _explained(told, ((1, 0), (2, 0))) == (Hypothesis("unpredictable(u2)", 1),)
 
 
 def test_a_partner_unpredictable_before_and_after_the_plan_it_told_turned_twice():
     # u2 is at (1, 0) at step 1 as planned, then back at the base at step 2, where
     # it tells it will stay; at step 3 it is at (1, 0) again. The told plan ended
     # its first turn, so a second one starts at the very step of the plan.
-    reasoner = _watching(ToldPlan("u2", 2, ((0, 0),)), ((1, 0), (0, 0), (1, 0)))
-    assert reasoner.consistent(3) is False
-    explanation = reasoner.explain(3)
-    assert explanation is not None and explanation.optimal
-    assert explanation.hypotheses == (
+    told = ToldPlan("u2", 2, ((0, 0),))
+    assert _explained(told, ((1, 0), (0, 0), (1, 0))) == (
         Hypothesis("unpredictable(u2)", 1),
         Hypothesis("unpredictable(u2)", 2),
+    )
+
+
+def test_a_partner_that_stopped_and_then_never_flew_the_plan_it_told_aborted_twice():
+    # u2 stops at (1, 0) after step 1; at step 2 it tells it will fly to (2, 0), but
+    # it is still at (1, 0) at step 3. Two aborts (cost 2) explain it: the told plan
+    # ended the first, and the second starts at the very step of the plan. Without
+    # that, the cheapest explanation had u2 move unpredictably (cost 3).
+    told = ToldPlan("u2", 2, ((1, 0), (2, 0)))
+    assert _explained(told, ((1, 0), (1, 0), (1, 0))) == (
+        Hypothesis("aborted(u2)", 1),
+        Hypothesis("aborted(u2)", 2),
     )
 
 

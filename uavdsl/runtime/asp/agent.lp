@@ -158,11 +158,12 @@ o(move(V,M),t-1) :- told_move(V,M,t-1), told(V,t-1), not halted(V,t-1), not wild
 wild_move(V,t-1) :- wild(V,t-1), o(move(V,_),t-1).
 
 % One onset per UAV: aborting or turning unpredictable again changes nothing.
-% Except at a step at which V told a plan (told_from): the plan ends its
-% unpredictability, and a UAV that leaves the plan it told turns again, at
-% that step at the earliest (the one onset the first call of a diagnosis
-% hypothesizes after a told plan, above).
-:- o(aborted(V),t-1), halted(V,t-2).
+% Except at a step at which V told a plan (told_from): the plan ends what V
+% was believed to do before it, so a UAV that does not follow the plan it
+% told aborts or turns again, from that very step on (for unpredictable,
+% that step is the one onset the first call of a diagnosis hypothesizes
+% after a told plan, above).
+:- o(aborted(V),t-1), halted(V,t-2), not told_from(V,t-1).
 :- o(unpredictable(V),t-1), wild(V,t-2), not told_from(V,t-1).
 
 % ---------------------------------------------------------------------------
