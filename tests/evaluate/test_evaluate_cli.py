@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import shutil
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -12,7 +13,7 @@ from typer.testing import CliRunner
 
 from tests.support.evaluate_tasks import LIMITS
 from uavdsl.cli.root import app
-from uavdsl.evaluate.runs import FIELDS, TIMING_FIELDS, RunSpec, without_timing
+from uavdsl.evaluate.runs import FIELDS, TIMING_FIELDS, RunSpec, run_task, without_timing
 from uavdsl.evaluate.store import default_store_path
 from uavdsl.evaluate.summary import COUNTING_RULE
 from uavdsl.evaluate.tables import read_rows
@@ -242,10 +243,6 @@ def test_an_unreliable_network_suite_is_evaluated_on_the_unreliable_network(
 def test_the_agents_budget_is_an_input_of_the_run_and_its_stops_are_counted(
     runs: list[RunSpec], reference_rows: list[dict]
 ) -> None:
-    from dataclasses import replace
-
-    from uavdsl.evaluate.runs import run_task
-
     # The default budget leaves the run's key as it was, so older stores still resume.
     assert all(r["budget_hits"] == 0 for r in reference_rows)
     spec = next(s for s, r in zip(runs, reference_rows, strict=True) if r["explanations"])
