@@ -5,7 +5,9 @@ from __future__ import annotations
 import pytest
 
 from tests.runtime.conftest import bundled
+from uavdsl.api import load_text
 from uavdsl.runtime.simulation import simulate
+from uavdsl.solve.planner import plan_mission
 
 
 @pytest.fixture(scope="module")
@@ -55,6 +57,38 @@ def test_an_unpredictable_partner_is_dated_as_late_as_the_observations_allow(run
     # allow: u1 flew its plan until step 3, where u2 last saw it on course.
     [explanation] = smart.agents["u2"].explanations
     assert (explanation.step, explanation.occurrences) == (4, ("o(unpredictable(u1),3)",))
+
+
+FAILS_TWICE = """\
+mission fails_twice
+radio range 7
+move range 3
+horizon 30
+
+base hb at (0, 0)
+relay r1 at (0, 6)
+relay r2 at (0, 12)
+target t1 at (3, 18)
+target t2 at (0, 27)
+waypoints from (0, 0) to (6, 27) step 3
+
+uav u1 at hb
+
+at step 2: fail r2
+at step 4: repair r2
+at step 6: fail r2
+"""
+
+
+def test_every_break_of_a_relay_that_fails_twice_counts():
+    # agent.lp counts a node's first break at the last step explained and every
+    # further one at its own step: the second break costs as much as the first.
+    mission = load_text(FAILS_TWICE, "fails_twice.mission")
+    report = simulate(mission, plan_mission(mission, "aware").plan)
+    last = report.agents["u1"].explanations[-1]
+    assert last.step == 6
+    assert last.occurrences == ("o(break(r2),1)", "o(repair(r2),3)", "o(break(r2),5)")
+    assert (last.cost, last.optimal) == (3, True)
 
 
 def test_a_lost_uav_is_explained_and_the_mission_still_succeeds(runs):

@@ -598,6 +598,8 @@ class Reasoner:
         if explaining:
             for s in range(-1, now):
                 want[clingo.Function("explaining", [_num(s)])] = True
+            # agent.lp counts each node's first break and repair at the last step explained
+            want[clingo.Function("last_explained", [_num(now - 1)])] = True
         else:
             for e, s in self._accepted:
                 want[clingo.Function("accepted", [e, _num(s)])] = True

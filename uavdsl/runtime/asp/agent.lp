@@ -27,6 +27,8 @@
 % Every call of the reasoning functions on the history uses the same ground
 % program; the externals below select what it computes (see reasoning.py):
 %   explaining(S)  exogenous actions at step S may be hypothesized (explain);
+%   last_explained(S)  S is the last step explained (now - 1): where the
+%                  diagnosis counts each node's first break and repair;
 %   accepted(E,S)  the agent's current explanation: E occurred at S;
 %   goal_check(S)  look for a model in which the base lacks a picture at S;
 %   locating       a model whose state at now(S) is read back: the reality
@@ -51,7 +53,10 @@
 #external accepted(break(N),-1) : node(N).
 o(break(N),-1) :- accepted(break(N),-1).
 h(down(N),0) :- o(break(N),-1).
-#minimize{ 1@9,break(N),0 : o(break(N),-1), explaining(-1) }.
+% The break at -1 is N's first (broke/2 and the count: step(t) and check(t)).
+broke(N,-1) :- o(break(N),-1), explaining(-1).
+#external last_explained(-1).
+#minimize{ 1@9,break(N),first : broke(N,-1), last_explained(-1) }.
 
 % The events whose dates a diagnosis chooses (a block is dated by the agent's own
 % try; lost transfers are counted at their own level, transfer.lp). While
@@ -107,6 +112,14 @@ dated(unpredictable(V)) :- other(V).
 #external accepted(aborted(V),t-1) : other(V).
 #external accepted(unpredictable(V),t-1) : other(V).
 o(E,t-1) :- accepted(E,t-1).
+
+% broke(N,S), repaired(N,S): the diagnosis hypothesizes a break (a repair) of
+% N at S or before; the count of events (check(t)) reads them.
+broke(N,t-1) :- broke(N,t-2).
+broke(N,t-1) :- o(break(N),t-1), explaining(t-1).
+repaired(N,t-1) :- repaired(N,t-2).
+repaired(N,t-1) :- o(repair(N),t-1), explaining(t-1).
+#external last_explained(t-1).
 
 % While dating (explain's second call), no event the first call did not find.
 :- dating, o(E,t-1), explaining(t-1), dated(E), not pinned(E).
@@ -222,8 +235,22 @@ blocked_try(t-1) :- o(block(L,M),t-1).
 % The diagnosis prefers fewer events, and a UAV that stopped over one that
 % moved unpredictably (weights: break 1, repair 1, aborted 1, block 1,
 % unpredictable 2).
-#minimize{ 1@9,break(N),t : o(break(N),t-1), explaining(t-1) }.
-#minimize{ 1@9,repair(N),t : o(repair(N),t-1), explaining(t-1) }.
+% Breaks and repairs are counted per node: the first by broke(N,S) or
+% repaired(N,S) at the last step explained (last_explained(S)), each further
+% one at its own step. The count is the one of every event, but the
+% core-guided proof weighs one literal per node and kind instead of one per
+% node and step (every node may break at every step): while the solver
+% assumes that N does not break at all, N's further breaks are false by
+% propagation alone. On the histories of the bench's hardest runs at 144
+% locations, solved afresh, the diagnoses need 0.04 to 0.89 times the
+% conflicts; no bundled story changes (docs/performance.md, "Breaks counted
+% per node"). Aborts, a few literals per step, stay counted per step: counted
+% per partner, they changed which of two equally cheap explanations an agent
+% of uav_divert meets first with shared plans.
+#minimize{ 1@9,break(N),first : broke(N,t-1), last_explained(t-1) }.
+#minimize{ 1@9,break(N),t : o(break(N),t-1), explaining(t-1), broke(N,t-2) }.
+#minimize{ 1@9,repair(N),first : repaired(N,t-1), last_explained(t-1) }.
+#minimize{ 1@9,repair(N),t : o(repair(N),t-1), explaining(t-1), repaired(N,t-2) }.
 #minimize{ 1@9,aborted(V),t : o(aborted(V),t-1), explaining(t-1) }.
 #minimize{ 2@9,unpredictable(V),t : o(unpredictable(V),t-1), explaining(t-1) }.
 
