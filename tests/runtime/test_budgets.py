@@ -15,7 +15,7 @@ import pytest
 from tests.runtime.conftest import bundled
 from uavdsl.runtime.agent import Agent, Decision, brief
 from uavdsl.runtime.observation import Observation
-from uavdsl.runtime.reasoning import CONFLICT_BUDGET, Reasoner, _Result
+from uavdsl.runtime.reasoning import CONFLICT_BUDGET, CallStats, Reasoner, _Result
 from uavdsl.runtime.report import trace_lines
 from uavdsl.runtime.simulation import simulate
 
@@ -221,3 +221,26 @@ def test_a_plan_looked_for_further_that_the_budget_stops_empty_leaves_the_first_
     assert stages == ["too-short", "budget"]
     assert r.status == "too-short" and r.has_model and steps == 1
     assert reasoner.calls[-1].status == "too-short", "the first program's call, recorded"
+
+
+def test_a_guided_locate_that_meets_its_budget_still_leaves_a_state_to_plan_from(monkeypatch):
+    """compute_plan reads the state now from a model found with agent.lp's domain
+    heuristic; when that search meets its budget before any model, a model found with
+    the default heuristic serves, so the agent still plans instead of falling back on
+    its lost-link behaviour."""
+    mission, plan = bundled("relay_failure")
+    solve = Reasoner._solve
+
+    def guided_stops(self, function, now, want, optimize, guided=False):
+        if guided:
+            self.calls.append(CallStats(function, now, 0.0, "budget"))
+            return _Result("budget", (), ())
+        return solve(self, function, now, want, optimize, guided)
+
+    monkeypatch.setattr(Reasoner, "_solve", guided_stops)
+    report = simulate(mission, plan)
+    stopped = [c for a in report.agents.values() for c in a.calls if c.status == "budget"]
+    plans = [r for a in report.agents.values() for r in a.plans]
+    assert stopped and {c.function for c in stopped} == {"locate"}
+    assert len(plans) >= len(stopped) and not any(r.fallback for r in plans)
+    assert report.success

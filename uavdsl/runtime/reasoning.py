@@ -1004,17 +1004,25 @@ class Reasoner:
         Two calls. ``locate`` finds a model of the history (with the accepted
         explanation) in which the UAVs that moved unpredictably move only where
         the observations force them to (agent.lp's domain heuristic), and reads
-        the state at ``now`` from it. ``compute_plan`` then optimizes, in
-        a program of its own (``asp/replan.lp``) that starts from that state, the
-        objectives of the agent's plan; core-guided optimization proves their
-        bounds quickly. The others follow the plan they told or the mission plan,
-        stay where they are when they aborted or moved unpredictably since. When
+        the state at ``now`` from it (when that search meets its budget before any
+        model, a second ``locate`` takes any model, with the default heuristic).
+        ``compute_plan`` then optimizes, in a program of its own (``asp/replan.lp``)
+        that starts from that state, the objectives of the agent's plan; core-guided
+        optimization proves their bounds quickly. The others follow the plan they
+        told or the mission plan, stay where they are when they aborted or moved
+        unpredictably since. When
         no plan reaches the goal within the steps ground so far, it grounds up to
         the lookahead and plans again; when none does by then, the plan delivers
         as many pictures as it can. When the tie-break, the fewest moves, takes too
         long to prove in the same call, the plan is made again in two (:meth:`_plan`).
         """
         located = self._locate(now, "locate")
+        if located.stopped:
+            # The domain heuristic can lead the search astray on a history with several
+            # UAVs explained as unpredictable (the reality check does without it, see
+            # plan_holds): a model the default heuristic finds still gives a state to
+            # plan from, where none would send the UAV on its lost-link behaviour.
+            located = self._locate(now, "locate", guided=False)
         if not located.has_model:
             return None
         r, steps = self._best_plan(self._replan_instance(now, located.symbols), now)
