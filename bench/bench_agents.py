@@ -82,7 +82,7 @@ sys.path.insert(0, str(ROOT / "bench"))
 
 from bench_planner import Instance, generated_mission  # noqa: E402
 
-from uavdsl.checks.api import load_checked  # noqa: E402
+from uavdsl.checks.files import load_checked  # noqa: E402
 from uavdsl.model import Event, Mission  # noqa: E402
 from uavdsl.plan import Plan  # noqa: E402
 from uavdsl.runtime.agent import Agent, brief  # noqa: E402

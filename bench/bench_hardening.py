@@ -24,7 +24,7 @@ sys.path.insert(0, str(ROOT))
 
 from uavdsl import documents, limits  # noqa: E402
 from uavdsl.checks import formats  # noqa: E402
-from uavdsl.checks.api import analyze  # noqa: E402
+from uavdsl.checks.files import analyze  # noqa: E402
 from uavdsl.diagnostics import Diagnostic, Span  # noqa: E402
 from uavdsl.grammar.loader import load  # noqa: E402
 

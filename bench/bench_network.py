@@ -35,7 +35,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from uavdsl.checks.api import load_checked  # noqa: E402
+from uavdsl.checks.files import load_checked  # noqa: E402
 from uavdsl.checks.resolve import check_statements  # noqa: E402
 from uavdsl.grammar.parser import parse  # noqa: E402
 from uavdsl.model import Flow  # noqa: E402

@@ -169,7 +169,7 @@ def generated_mission(spec: Instance) -> Mission:
 
 def paper_mission() -> Mission:
     """``missions/relay_failure.mission`` through the front end."""
-    from uavdsl.checks.api import load_checked
+    from uavdsl.checks.files import load_checked
 
     return load_checked(ROOT / "missions" / "relay_failure.mission")
 

@@ -50,7 +50,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from uavdsl.checks.api import load_checked  # noqa: E402
+from uavdsl.checks.files import load_checked  # noqa: E402
 from uavdsl.diagnostics import MissionError  # noqa: E402
 from uavdsl.model import Mission, Point, squared_distance  # noqa: E402
 from uavdsl.plan import Plan  # noqa: E402

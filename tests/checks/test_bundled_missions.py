@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from uavdsl.checks.api import analyze
+from uavdsl.checks.files import analyze
 from uavdsl.grammar import ast
 from uavdsl.grammar.loader import load
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from uavdsl import limits
-from uavdsl.checks.api import CheckedMissionError, load_checked
+from uavdsl.checks.files import CheckedMissionError, load_checked
 from uavdsl.checks.resolve import CheckResult, check, check_statements
 from uavdsl.diagnostics import Diagnostic, MissionError, Severity, Span
 from uavdsl.grammar.loader import load_text

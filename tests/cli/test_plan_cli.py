@@ -161,7 +161,7 @@ def test_plain_clingo_on_compiled_output_finds_the_planners_optimum(tmp_path: Pa
             "the clingo executable is not on PATH (the pip package has no incremental "
             "mode); install it, e.g. `apt-get install gringo` on Debian, to run this test"
         )
-    from uavdsl.checks.api import load_checked
+    from uavdsl.checks.files import load_checked
     from uavdsl.solve import plan_mission
 
     source = Path(__file__).resolve().parents[2] / "missions" / "relay_failure.mission"

@@ -19,8 +19,8 @@ import pytest
 import yaml
 
 from uavdsl import limits
-from uavdsl.checks.api import check_file
 from uavdsl.checks.catalogue import MISSION_STAGE_MODULES, catalogue, stage_rules
+from uavdsl.checks.files import check_file
 
 CASES = Path(__file__).parent / "cases"
 PACKAGE = Path(__file__).resolve().parents[2] / "uavdsl"

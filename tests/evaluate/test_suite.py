@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from uavdsl.checks.api import load_checked
+from uavdsl.checks.files import load_checked
 from uavdsl.evaluate.evaluation import load_suite
 from uavdsl.evaluate.pipeline import check_text
 

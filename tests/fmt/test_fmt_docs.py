@@ -8,7 +8,7 @@ from pathlib import Path
 import yaml
 from typer.testing import CliRunner
 
-from uavdsl.checks.api import analyze
+from uavdsl.checks.files import analyze
 from uavdsl.cli import app
 from uavdsl.fmt import format_source
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from uavdsl import limits
-from uavdsl.checks.api import check_file
+from uavdsl.checks.files import check_file
 from uavdsl.diagnostics import Diagnostic, Span
 from uavdsl.lsp.analysis import analyse, completions, suggested_fix
 

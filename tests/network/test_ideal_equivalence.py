@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from tests.runtime.conftest import bundled
-from uavdsl.checks.api import load_checked
+from uavdsl.checks.files import load_checked
 from uavdsl.model import NetworkSettings
 from uavdsl.runtime.network import IdealNetwork, UnreliableNetwork
 from uavdsl.runtime.simulation import simulate

@@ -9,7 +9,7 @@ import yaml
 from typer.testing import CliRunner
 
 from tests.render.test_browser import browser, load  # noqa: F401  (a fixture and a helper)
-from uavdsl.checks.api import load_checked
+from uavdsl.checks.files import load_checked
 from uavdsl.cli import app
 from uavdsl.render.replay import render_replay
 from uavdsl.render.trace import parse_trace

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from uavdsl.checks.api import load_checked
+from uavdsl.checks.files import load_checked
 from uavdsl.compile.compiler import compile_mission
 from uavdsl.model import Flow, NetworkSettings
 

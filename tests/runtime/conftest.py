@@ -8,7 +8,7 @@ from functools import cache
 from pathlib import Path
 from types import ModuleType
 
-from uavdsl.checks.api import load_checked
+from uavdsl.checks.files import load_checked
 from uavdsl.model import Mission
 from uavdsl.plan import Plan
 from uavdsl.solve.planner import plan_mission

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from uavdsl.checks.api import load_checked
+from uavdsl.checks.files import load_checked
 from uavdsl.runtime.report import trace_lines
 from uavdsl.runtime.simulation import simulate
 from uavdsl.solve.planner import plan_mission

@@ -25,7 +25,7 @@ import pytest
 from tests.security.conftest import SMALL
 from uavdsl import limits
 from uavdsl.checks import formats
-from uavdsl.checks.api import analyze
+from uavdsl.checks.files import analyze
 from uavdsl.diagnostics import Diagnostic, Span
 from uavdsl.grammar.loader import load, load_text
 

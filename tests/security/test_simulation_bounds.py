@@ -18,7 +18,7 @@ from typer.testing import CliRunner
 
 from tests.runtime.conftest import MISSIONS
 from uavdsl import limits
-from uavdsl.checks.api import load_checked
+from uavdsl.checks.files import load_checked
 from uavdsl.cli.root import app
 from uavdsl.runtime.reasoning import lookahead
 from uavdsl.runtime.simulation import SimulationTooLarge, agent_cells, simulate

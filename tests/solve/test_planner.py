@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from tests.support.missions import line_mission, tiny_mission
-from uavdsl.checks.api import load_checked
+from uavdsl.checks.files import load_checked
 from uavdsl.solve import NoPlan, Progress, plan_mission, planner
 from uavdsl.solve.budget import Deadline
 from uavdsl.world import check_plan

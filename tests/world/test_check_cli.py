@@ -9,7 +9,7 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-from uavdsl.checks.api import load_checked
+from uavdsl.checks.files import load_checked
 from uavdsl.cli import app
 from uavdsl.plan import Plan
 from uavdsl.world.metrics import evaluate

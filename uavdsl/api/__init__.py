@@ -65,7 +65,7 @@ def load(path: PathLike) -> Mission:
     its ``diagnostics`` are located (``file``, ``line``, ``column``) and
     :func:`uavdsl.checks.formats.text` renders them as the command line does.
     """
-    from uavdsl.checks.api import load_checked
+    from uavdsl.checks.files import load_checked
 
     return load_checked(path)
 
@@ -76,7 +76,7 @@ def load_text(text: str, name: str = "<text>.mission") -> Mission:
     The text cannot ``include`` other files (E020): write it to a file and
     :func:`load` that.
     """
-    from uavdsl.checks.api import CheckedMissionError
+    from uavdsl.checks.files import CheckedMissionError
     from uavdsl.checks.resolve import check as check_mission
     from uavdsl.grammar.loader import load_text as load_source
 
@@ -93,7 +93,7 @@ def check(path: PathLike, *, lint: bool = True) -> tuple[Diagnostic, ...]:
     With ``lint=False`` only errors are reported. Never raises for problems in
     the mission: they are the result (an empty tuple means clean).
     """
-    from uavdsl.checks.api import check_file
+    from uavdsl.checks.files import check_file
 
     return tuple(check_file(path, lint=lint).diagnostics)
 

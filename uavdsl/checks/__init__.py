@@ -13,7 +13,7 @@ The entry points most code needs:
 
 from __future__ import annotations
 
-from uavdsl.checks.api import (
+from uavdsl.checks.files import (
     CheckedMissionError,
     FileReport,
     PathProblem,

@@ -1,8 +1,9 @@
-"""The front end's API for programs: analyze many paths, or load one checked mission.
+"""Checking mission files: analyze many paths, or load one checked mission.
 
 The CLI (``uavdsl validate`` / ``uavdsl lint``) is a thin shell over
-:func:`analyze`; every later stage (planner, checker, simulator) gets its
-:class:`~uavdsl.model.Mission` from :func:`load_checked`.
+:func:`analyze`; every later stage (planner, checker, simulator, and the Python
+API, :mod:`uavdsl.api`) gets its :class:`~uavdsl.model.Mission` from
+:func:`load_checked`.
 
 Roots. ``analyze`` accepts files and directories; a directory contributes every
 ``*.mission`` below it (recursively, sorted). A file that another file of the

@@ -70,7 +70,7 @@ def render_diagnostics(
 
 def load_mission(path: Path) -> Mission:
     """The checked mission through the front end; its diagnostics become a :class:`CannotRun`."""
-    from uavdsl.checks.api import load_checked
+    from uavdsl.checks.files import load_checked
 
     try:
         return load_checked(path)

@@ -1,4 +1,4 @@
-"""``uavdsl validate`` and ``uavdsl lint``: a thin shell over :func:`uavdsl.checks.api.analyze`.
+"""``uavdsl validate`` and ``uavdsl lint``: a thin shell over :func:`uavdsl.checks.files.analyze`.
 
 Exit codes (the convention of linters such as sqlfluff and ruff):
 0 nothing found (for ``lint``: no error, and no warning with ``--strict``),
@@ -15,7 +15,7 @@ from typing import Annotated
 
 import typer
 
-from uavdsl.checks.api import Report, analyze
+from uavdsl.checks.files import Report, analyze
 from uavdsl.checks.formats import RENDERERS, escape_controls
 from uavdsl.cli.common import OutputClosed
 from uavdsl.cli.root import app

@@ -56,7 +56,7 @@ def _stop(code: str, message: str, file: str) -> _Stop:
 
 
 def _load_mission(path: Path) -> Mission:
-    from uavdsl.checks.api import load_checked
+    from uavdsl.checks.files import load_checked
 
     try:
         return load_checked(path)

@@ -84,7 +84,7 @@ def load_suite(paths: Iterable[str | os.PathLike[str]]) -> list[SuiteMission]:
     All or nothing: a suite with one broken mission is refused before any run
     starts (nothing is lost: the results store is not touched).
     """
-    from uavdsl.checks.api import analyze
+    from uavdsl.checks.files import analyze
 
     report = analyze(list(paths))
     problems = [(p.path, p.reason) for p in report.problems]

@@ -19,7 +19,7 @@ import re
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 
-from uavdsl.checks.api import FileReport, check_loaded
+from uavdsl.checks.files import FileReport, check_loaded
 from uavdsl.checks.lint import earliest_arrival
 from uavdsl.diagnostics import Diagnostic, Span
 from uavdsl.grammar import ast
