@@ -85,9 +85,9 @@ this budget is one the bundled missions never make. On the bench's family of gen
 missions (49 to 144 locations, 3 and 4 UAVs) only runs at 144 locations without shared
 plans meet it, 8 calls in 60 runs: four plans that are long tours, three diagnoses of
 long histories in which several UAVs are explained as unpredictable, and one guided
-``locate`` on such a history. A call stopped by
-it ends the same way on every machine and under any load: its best answer so far is
-used, as after a wall-clock timeout, and the run stays reproducible.
+``locate`` on such a history. A call stopped by it ends the same way on every machine
+and under any load: its best answer so far is used, as after a wall-clock timeout, and
+the run stays reproducible.
 
 Every call has the same budget, the dating of an explanation included. The dating once
 had a tenth of it, since the dates change no event; but its stops were budget hits like
@@ -1010,11 +1010,11 @@ class Reasoner:
         that starts from that state, the objectives of the agent's plan; core-guided
         optimization proves their bounds quickly. The others follow the plan they
         told or the mission plan, stay where they are when they aborted or moved
-        unpredictably since. When
-        no plan reaches the goal within the steps ground so far, it grounds up to
-        the lookahead and plans again; when none does by then, the plan delivers
-        as many pictures as it can. When the tie-break, the fewest moves, takes too
-        long to prove in the same call, the plan is made again in two (:meth:`_plan`).
+        unpredictably since. When no plan reaches the goal within the steps ground
+        so far, it grounds up to the lookahead and plans again; when none does by
+        then, the plan delivers as many pictures as it can. When the tie-break, the
+        fewest moves, takes too long to prove in the same call, the plan is made
+        again in two (:meth:`_plan`).
         """
         located = self._locate(now, "locate")
         if located.stopped:
