@@ -13,9 +13,17 @@ import clingo
 import pytest
 
 from tests.runtime.conftest import bundled
+from uavdsl.limits import MAX_BUDGET, MAX_TIME_LIMIT
 from uavdsl.runtime.agent import Agent, Decision, brief
 from uavdsl.runtime.observation import Observation
-from uavdsl.runtime.reasoning import CONFLICT_BUDGET, CallStats, Reasoner, _Result
+from uavdsl.runtime.reasoning import (
+    CONFLICT_BUDGET,
+    SAFETY_NET_SECONDS,
+    CallStats,
+    Reasoner,
+    _Result,
+    safety_net,
+)
 from uavdsl.runtime.report import trace_lines
 from uavdsl.runtime.simulation import simulate
 
@@ -101,6 +109,29 @@ def test_a_wall_clock_net_that_fires_marks_the_run_as_not_reproducible():
     d = report.to_dict()
     assert d["reproducible"] is False
     assert sum(a["timeouts"] for a in d["agents"].values()) > 0
+
+
+@pytest.mark.parametrize(
+    ("conflicts", "time_limit", "net"),
+    [
+        (CONFLICT_BUDGET, None, SAFETY_NET_SECONDS),
+        (CONFLICT_BUDGET // 4, None, SAFETY_NET_SECONDS),
+        (10 * CONFLICT_BUDGET, None, 10 * SAFETY_NET_SECONDS),
+        (10 * CONFLICT_BUDGET, 5.0, 5.0),
+    ],
+)
+def test_the_default_safety_net_widens_with_a_larger_budget_and_never_narrows(
+    conflicts, time_limit, net
+):
+    # A net that stays at 30 s would stop first the long proofs that a larger budget
+    # lets finish, and make the run not reproducible; a time limit given still rules.
+    mission, plan = bundled("uav_divert")
+    agent = Agent(brief(mission, plan, "u1"), conflicts=conflicts, time_limit=time_limit)
+    assert agent.reasoner.time_limit == net
+
+
+def test_the_safety_net_never_exceeds_the_largest_time_limit_allowed():
+    assert safety_net(MAX_BUDGET) == MAX_TIME_LIMIT
 
 
 _TWO_LEVELS = """

@@ -151,17 +151,25 @@ def simulate(
     ``share_plans`` overrides the mission's ``share plans`` (``None``: as the file says).
     ``budget`` is the solver conflicts each reasoning call may use (default
     ``uavdsl.runtime.reasoning.CONFLICT_BUDGET``, 20 000; ``report.budget`` says which).
+    ``time_limit`` (seconds) bounds the plan made now and is each reasoning call's
+    safety net behind the budget (default: 30 s at the default budget, wider in
+    proportion to a larger one).
     """
     from uavdsl.runtime.simulation import simulate as run
     from uavdsl.solve import plan_mission
 
     if plan is None:
         plan = plan_mission(mission, strategy, time_limit=time_limit).plan
-    limits: dict[str, Any] = {} if time_limit is None else {"time_limit": time_limit}
-    if budget is not None:
-        limits["conflicts"] = budget
+    limits: dict[str, Any] = {} if budget is None else {"conflicts": budget}
     return run(
-        mission, plan, replan=replan, seed=seed, jobs=jobs, share_plans=share_plans, **limits
+        mission,
+        plan,
+        replan=replan,
+        seed=seed,
+        time_limit=time_limit,
+        jobs=jobs,
+        share_plans=share_plans,
+        **limits,
     )
 
 

@@ -80,9 +80,8 @@ def _simulate(mission: Mission, plan: Plan, seed: int, time_limit: float | None)
     from uavdsl.runtime.report import trace_lines
     from uavdsl.runtime.simulation import PlanMismatch, simulate
 
-    limits = {} if time_limit is None else {"time_limit": time_limit}
     try:
-        report = simulate(mission, plan, seed=seed, **limits)
+        report = simulate(mission, plan, seed=seed, time_limit=time_limit)
     except PlanMismatch as exc:
         raise _stop(codes.PLAN_MISMATCH, str(exc), mission.source) from None
     text = "".join(line + "\n" for line in trace_lines(report))

@@ -270,8 +270,9 @@ def simulate_command(
             "--time-limit",
             callback=options.time_limit,
             help="Safety net: seconds allowed to each reasoning call (default "
-            f"{DEFAULT_TIME_LIMIT:g}; the conflict budget bounds them first), and to the "
-            "first plan when given. A call it stops marks the run not reproducible.",
+            f"{DEFAULT_TIME_LIMIT:g} at the default budget, wider in proportion to a larger "
+            "--budget; the conflict budget bounds them first), and to the first plan when "
+            "given. A call it stops marks the run not reproducible.",
         ),
     ] = None,
     verbose: Annotated[
@@ -335,13 +336,12 @@ def simulate_command(
         from uavdsl.runtime.network import network_for
 
         radio = network_for(mission, seed, None if network is None else network.value)
-        agent_limit = DEFAULT_TIME_LIMIT if time_limit is None else time_limit
         report = simulate(
             mission,
             plan,
             replan=not no_replan,
             seed=seed,
-            time_limit=agent_limit,
+            time_limit=time_limit,
             network=radio,
             conflicts=budget,
             jobs=jobs,

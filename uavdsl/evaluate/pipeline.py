@@ -133,7 +133,7 @@ def fly(
     budget: int | None = None,
 ) -> Flight:
     """Simulate ``mission_plan`` in the real world of ``mission`` with one agent per UAV."""
-    from uavdsl.runtime.simulation import DEFAULT_CONFLICTS, DEFAULT_TIME_LIMIT, simulate
+    from uavdsl.runtime.simulation import DEFAULT_CONFLICTS, simulate
 
     start = time.perf_counter()
     report = simulate(
@@ -141,7 +141,7 @@ def fly(
         mission_plan,
         replan=replan,
         seed=seed,
-        time_limit=DEFAULT_TIME_LIMIT if reasoning_limit is None else reasoning_limit,
+        time_limit=reasoning_limit,
         network=_network(mission, network, seed),
         conflicts=DEFAULT_CONFLICTS if budget is None else budget,
         jobs=1,  # an evaluation already runs one simulation per core

@@ -42,7 +42,6 @@ from uavdsl.plan import Plan
 from uavdsl.runtime.observation import Observation, ToldPlan, literal_text
 from uavdsl.runtime.reasoning import (
     CONFLICT_BUDGET,
-    SAFETY_NET_SECONDS,
     CallStats,
     Explanation,
     PlanOutcome,
@@ -240,7 +239,7 @@ class Agent:
         self,
         briefing: AgentBriefing,
         *,
-        time_limit: float = SAFETY_NET_SECONDS,
+        time_limit: float | None = None,
         seed: int = 0,
         reuse: bool = True,
         conflicts: int = CONFLICT_BUDGET,

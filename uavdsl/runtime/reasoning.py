@@ -49,6 +49,7 @@ import clingo
 from uavdsl.checks.lint import earliest_arrival
 from uavdsl.compile import compile_mission, strategy_modules
 from uavdsl.compile.terms import name_term, point_term, symbol_int, symbol_name, symbol_point
+from uavdsl.limits import MAX_TIME_LIMIT
 from uavdsl.model import Mission, Point
 from uavdsl.runtime.observation import Fluent, Observation, ObservedLiteral, ToldPlan
 from uavdsl.runtime.radio.channel import lossy_spots
@@ -64,6 +65,7 @@ __all__ = [
     "PlanOutcome",
     "Reasoner",
     "fluent_symbol",
+    "safety_net",
     "term_text",
 ]
 
@@ -110,10 +112,25 @@ most 736 conflicts, ``python bench/bench_agents.py --budgets``), so their plans 
 the one-call ones."""
 
 SAFETY_NET_SECONDS = 30.0
-"""The default wall-clock limit per call: only a safety net behind the conflict budget.
+"""The default wall-clock limit per call at the default budget: only a safety net behind
+the conflict budget (:func:`safety_net` widens it for a larger budget).
 
 A call that hits it depends on the machine's speed and load, so the simulation
 reports the run as not reproducible (``SimulationReport.reproducible``)."""
+
+
+def safety_net(conflicts: int) -> float:
+    """The default wall-clock limit of a call allowed ``conflicts``: ``SAFETY_NET_SECONDS``
+    up to the default budget, wider in proportion beyond it (at most a day).
+
+    The net is there for a machine far slower than expected, never to stop first a call
+    that its budget lets finish. A fixed net did: with ``--budget 200000`` the longest
+    call of the bench's family (50 167 conflicts at 144 locations) took 29.1 s in a slow
+    hour, a second short of 30 s, and a net that fires makes the run not reproducible.
+    """
+    return min(SAFETY_NET_SECONDS * max(1.0, conflicts / CONFLICT_BUDGET), MAX_TIME_LIMIT)
+
+
 _OPT_STRATEGY = "usc,k"
 """Core-guided optimization: bounds of lexicographic objectives are proved from unsat cores,
 which measured several times faster than branch-and-bound on the paper mission."""
@@ -337,7 +354,7 @@ class Reasoner:
         uav: str,
         mission_plan: Mapping[str, Sequence[Point]],
         *,
-        time_limit: float = SAFETY_NET_SECONDS,
+        time_limit: float | None = None,
         seed: int = 0,
         reuse: bool = True,
         furthest: int | None = None,
@@ -348,7 +365,8 @@ class Reasoner:
         self.uav = uav
         self.share_plans = share_plans
         """Partners tell this agent their plans (:meth:`hear`; agent.lp's ``sharing``)."""
-        self.time_limit = time_limit
+        self.time_limit = safety_net(conflicts) if time_limit is None else time_limit
+        """Seconds allowed to each call: the safety net (``None``: :func:`safety_net`)."""
         self.conflicts = conflicts
         self.seed = seed
         self.reuse = reuse

@@ -48,7 +48,8 @@ __all__ = [
 ]
 
 DEFAULT_TIME_LIMIT = SAFETY_NET_SECONDS
-"""Seconds allowed to each reasoning call of an agent: the safety net behind the budget."""
+"""Seconds allowed to each reasoning call of an agent at the default budget: the safety net
+behind it (:func:`~uavdsl.runtime.reasoning.safety_net` for another budget)."""
 
 DEFAULT_CONFLICTS = CONFLICT_BUDGET
 """Conflicts allowed to each reasoning call: the deterministic budget."""
@@ -191,7 +192,7 @@ def simulate(
     *,
     replan: bool = True,
     seed: int = 0,
-    time_limit: float = DEFAULT_TIME_LIMIT,
+    time_limit: float | None = None,
     network: SimulatedNetwork | None = None,
     reuse: bool = True,
     conflicts: int = DEFAULT_CONFLICTS,
@@ -204,8 +205,9 @@ def simulate(
     ``replan=False`` executes the plan blindly (no agent reasons). ``seed`` seeds
     the network layer and the solver; the same input gives the same report.
     ``conflicts`` bounds every reasoning call deterministically (the solver's
-    conflicts); ``time_limit`` (seconds) is the safety net behind it, and a run in
-    which it fired is not reproducible (``SimulationReport.reproducible``);
+    conflicts); ``time_limit`` (seconds) is the safety net behind it (``None``: the
+    budget's, :func:`~uavdsl.runtime.reasoning.safety_net`), and a run in which it
+    fired is not reproducible (``SimulationReport.reproducible``);
     ``reuse=False`` re-grounds each call from scratch (for the benchmark). Raises
     :class:`PlanMismatch` for a plan that does not belong to the mission; never
     raises for a failed mission.
