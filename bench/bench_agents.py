@@ -22,10 +22,11 @@ function, the largest number of conflicts a call needed: the measurement behind
 ``uavdsl.runtime.reasoning.CONFLICT_BUDGET``.
 
 ``--functions N`` instead simulates one scale instance of N locations (64, 81,
-100, 144) with one thread (``--sharing on``: plans shared) and prints, per
-reasoning function, its calls, seconds (of which grounding, and clasp's
-preparation of the program before the search), conflicts and budget hits:
-where the time goes.
+100, 144) with one thread (``--sharing on``: plans shared; ``--seeds S``: generated
+with the first seed given) and prints, per reasoning function, its calls, seconds
+(of which grounding, and clasp's preparation of the program before the search),
+conflicts and budget hits: where the time goes. It also prints the seconds of the
+calls at the run's last step, whose decisions are never flown.
 
 ``--uavs`` instead simulates the family's shape at 49 to 144 locations with 3
 and with 4 UAVs (``GRID``): which sizes simulate in under 10 s, and how much of
@@ -42,7 +43,8 @@ fired in either run. It also prints the ratio of the CPU times, now against then
 the runs on the same course (the machine's drift) and over the changed ones, corrected
 by it: how a change of course is costed.
 
-    python bench/bench_agents.py [--quick] [--budgets] [--functions N [--sharing on]] [--jobs N]
+    python bench/bench_agents.py [--quick] [--budgets] [--functions N [--sharing on] [--seeds S]]
+                                 [--jobs N]
                                  [--uavs [--sharing S] [--seeds 7,8,...] [--sizes L,...]
                                          [--against FILE] [--budget N]]
                                  [--histories [--seeds 7,8,...] [--sizes L,...]]
@@ -57,7 +59,7 @@ its last step. Those are what every call on a long history pays for.
 reason at the same time (default: one per core); the first scale instance also
 runs with one, and the ratio of the two wall times is printed. Writes
 bench/results/agents.json (or bench/results/agent-budgets.json,
-bench/results/agent-functions-N[-shared].json, bench/results/agent-uavs.json,
+bench/results/agent-functions-N[-shared][-sS].json, bench/results/agent-uavs.json,
 bench/results/agent-histories.json). ``--uavs`` with ``--sizes`` or one sharing writes
 bench/results/agent-uavs-partial.json instead, so that the family's file is only ever
 replaced by a run of the whole family.
@@ -225,15 +227,19 @@ def budgets() -> None:
     out.write_text(json.dumps(doc, indent=2) + "\n")
 
 
-def functions(locations: int, shared: bool = False) -> None:
+def functions(locations: int, shared: bool = False, seed: int | None = None) -> None:
     """Where one scale instance's reasoning goes, per function, with one thread, plans
-    shared or not: calls, seconds, and of those the seconds grounding (a new plan's
-    program) and preparing the program before the search (clasp's, inside each solve).
+    shared or not, generated with ``seed`` (``None``: the instance's): calls, seconds,
+    and of those the seconds grounding (a new plan's program) and preparing the program
+    before the search (clasp's, inside each solve); then the seconds of the calls at the
+    last step, where the base gets its last picture and no decision is flown.
 
     Conflicts and calls are deterministic; compare seconds only between runs made
     side by side.
     """
     spec = BY_LOCATIONS[locations]
+    if seed is not None:
+        spec = dataclasses.replace(spec, seed=seed)
     mission, plan = scale_mission(spec)
     c0 = time.process_time()
     report = simulate(mission, plan, jobs=1, share_plans=shared)
@@ -260,8 +266,11 @@ def functions(locations: int, shared: bool = False) -> None:
     explanations = sum(len(a.explanations) for a in report.agents.values())
     replans = sum(a.replans for a in report.agents.values())
     history = sum(a.ground_seconds for a in report.agents.values())
+    end = report.steps[-1].step
+    calls = [c for a in report.agents.values() for c in a.calls]
+    last = sum(c.seconds for c in calls if c.step == end)
     print(
-        f"{spec.label}{' (plans shared)' if shared else ''}: cpu {cpu:.1f} s, "
+        f"{spec.label} seed {spec.seed}{' (plans shared)' if shared else ''}: cpu {cpu:.1f} s, "
         f"length {report.metrics.length}, {explanations} explanations, {replans} new plans, "
         f"histories ground in {history:.1f} s"
     )
@@ -271,17 +280,23 @@ def functions(locations: int, shared: bool = False) -> None:
             f"{function} | {row['calls']} | {row['seconds']:.1f} | {row['ground_seconds']:.1f} | "
             f"{row['prepare_seconds']:.1f} | {row['conflicts']} | {row['budget_hits']}"
         )
-    name = f"agent-functions-{locations}{'-shared' if shared else ''}.json"
+    total = sum(c.seconds for c in calls)
+    print(f"calls at the last step ({end}): {last:.1f} s of {total:.1f} s")
+    suffix = "" if seed is None else f"-s{seed}"
+    name = f"agent-functions-{locations}{'-shared' if shared else ''}{suffix}.json"
     out = ROOT / "bench" / "results" / name
     out.parent.mkdir(parents=True, exist_ok=True)
     doc = {
         "mission": spec.label,
+        "seed": spec.seed,
         "share_plans": shared,
         "cpu_s": round(cpu, 3),
         "length": report.metrics.length,
         "explanations": explanations,
         "replans": replans,
         "history_ground_s": round(history, 3),
+        "last_step": end,
+        "last_step_s": round(last, 3),
         "functions": {
             f: {k: round(v, 3) if isinstance(v, float) else v for k, v in row.items()}
             for f, row in sorted(per.items())
@@ -579,7 +594,8 @@ def main() -> None:
     parser.add_argument(
         "--seeds",
         default=str(GRID[0].seed),
-        help="with --uavs, --histories: the missions' seeds, comma-separated (default: 7)",
+        help="with --uavs, --histories: the missions' seeds, comma-separated (default: 7); "
+        "with --functions: the first",
     )
     parser.add_argument(
         "--sizes",
@@ -612,7 +628,8 @@ def main() -> None:
         budgets()
         return
     if args.functions is not None:
-        functions(args.functions, shared=args.sharing == "on")
+        seed = None if args.seeds == parser.get_default("seeds") else seeds[0]
+        functions(args.functions, shared=args.sharing == "on", seed=seed)
         return
     mission = load_checked(ROOT / "missions" / "relay_failure.mission")
     plan = plan_mission(mission, "aware").plan
