@@ -237,9 +237,8 @@ def functions(locations: int, shared: bool = False, seed: int | None = None) -> 
     Conflicts and calls are deterministic; compare seconds only between runs made
     side by side.
     """
-    spec = BY_LOCATIONS[locations]
-    if seed is not None:
-        spec = dataclasses.replace(spec, seed=seed)
+    own = BY_LOCATIONS[locations]
+    spec = own if seed is None else dataclasses.replace(own, seed=seed)
     mission, plan = scale_mission(spec)
     c0 = time.process_time()
     report = simulate(mission, plan, jobs=1, share_plans=shared)
@@ -254,20 +253,19 @@ def functions(locations: int, shared: bool = False, seed: int | None = None) -> 
             "budget_hits": 0,
         }
     )
-    for agent in report.agents.values():
-        for c in agent.calls:
-            row = per[c.function]
-            row["calls"] += 1
-            row["seconds"] += c.seconds
-            row["ground_seconds"] += c.ground_seconds
-            row["prepare_seconds"] += c.prepare_seconds
-            row["conflicts"] += c.conflicts
-            row["budget_hits"] += c.stopped_by == "budget"
+    calls = [c for a in report.agents.values() for c in a.calls]
+    for c in calls:
+        row = per[c.function]
+        row["calls"] += 1
+        row["seconds"] += c.seconds
+        row["ground_seconds"] += c.ground_seconds
+        row["prepare_seconds"] += c.prepare_seconds
+        row["conflicts"] += c.conflicts
+        row["budget_hits"] += c.stopped_by == "budget"
     explanations = sum(len(a.explanations) for a in report.agents.values())
     replans = sum(a.replans for a in report.agents.values())
     history = sum(a.ground_seconds for a in report.agents.values())
     end = report.steps[-1].step
-    calls = [c for a in report.agents.values() for c in a.calls]
     last = sum(c.seconds for c in calls if c.step == end)
     print(
         f"{spec.label} seed {spec.seed}{' (plans shared)' if shared else ''}: cpu {cpu:.1f} s, "
@@ -282,7 +280,7 @@ def functions(locations: int, shared: bool = False, seed: int | None = None) -> 
         )
     total = sum(c.seconds for c in calls)
     print(f"calls at the last step ({end}): {last:.1f} s of {total:.1f} s")
-    suffix = "" if seed is None else f"-s{seed}"
+    suffix = "" if spec.seed == own.seed else f"-s{spec.seed}"
     name = f"agent-functions-{locations}{'-shared' if shared else ''}{suffix}.json"
     out = ROOT / "bench" / "results" / name
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -628,8 +626,7 @@ def main() -> None:
         budgets()
         return
     if args.functions is not None:
-        seed = None if args.seeds == parser.get_default("seeds") else seeds[0]
-        functions(args.functions, shared=args.sharing == "on", seed=seed)
+        functions(args.functions, shared=args.sharing == "on", seed=seeds[0])
         return
     mission = load_checked(ROOT / "missions" / "relay_failure.mission")
     plan = plan_mission(mission, "aware").plan
