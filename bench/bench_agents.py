@@ -26,7 +26,10 @@ function, the largest number of conflicts a call needed: the measurement behind
 with the first seed given) and prints, per reasoning function, its calls, seconds
 (of which grounding, and clasp's preparation of the program before the search),
 conflicts and budget hits: where the time goes. It also prints the seconds of the
-calls at the run's last step, whose decisions are never flown.
+calls at the run's last step, whose decisions are never flown, and the seconds of
+the slowest agent's calls at each step, summed (the least time the calls can take
+on any number of threads, since the world waits for every agent's move), with the
+three steps at which they took longest.
 
 ``--uavs`` instead simulates the family's shape at 49 to 144 locations with 3
 and with 4 UAVs (``GRID``): which sizes simulate in under 10 s, and how much of
@@ -232,7 +235,8 @@ def functions(locations: int, shared: bool = False, seed: int | None = None) -> 
     shared or not, generated with ``seed`` (``None``: the instance's): calls, seconds,
     and of those the seconds grounding (a new plan's program) and preparing the program
     before the search (clasp's, inside each solve); then the seconds of the calls at the
-    last step, where the base gets its last picture and no decision is flown.
+    last step, where the base gets its last picture and no decision is flown, and the
+    slowest agent's calls per step, summed, and the three longest (:func:`slowest_turns`).
 
     Conflicts and calls are deterministic; compare seconds only between runs made
     side by side.
@@ -267,6 +271,8 @@ def functions(locations: int, shared: bool = False, seed: int | None = None) -> 
     history = sum(a.ground_seconds for a in report.agents.values())
     end = report.steps[-1].step
     last = sum(c.seconds for c in calls if c.step == end)
+    turns = slowest_turns(report)
+    critical = sum(seconds for _, seconds in turns.values())
     print(
         f"{spec.label} seed {spec.seed}{' (plans shared)' if shared else ''}: cpu {cpu:.1f} s, "
         f"length {report.metrics.length}, {explanations} explanations, {replans} new plans, "
@@ -280,6 +286,12 @@ def functions(locations: int, shared: bool = False, seed: int | None = None) -> 
         )
     total = sum(c.seconds for c in calls)
     print(f"calls at the last step ({end}): {last:.1f} s of {total:.1f} s")
+    print(
+        f"the slowest agent's calls at each step, summed: {critical:.1f} s of {total:.1f} s "
+        "(no number of threads makes the calls take less)"
+    )
+    longest = sorted(turns.items(), key=lambda t: -t[1][1])[:3]
+    print("the longest: " + ", ".join(f"step {s} ({u}, {t:.1f} s)" for s, (u, t) in longest))
     suffix = "" if spec.seed == own.seed else f"-s{spec.seed}"
     name = f"agent-functions-{locations}{'-shared' if shared else ''}{suffix}.json"
     out = ROOT / "bench" / "results" / name
@@ -295,12 +307,31 @@ def functions(locations: int, shared: bool = False, seed: int | None = None) -> 
         "history_ground_s": round(history, 3),
         "last_step": end,
         "last_step_s": round(last, 3),
+        "slowest_agents_s": round(critical, 3),
+        "slowest_turns": {str(s): [u, round(t, 3)] for s, (u, t) in turns.items()},
         "functions": {
             f: {k: round(v, 3) if isinstance(v, float) else v for k, v in row.items()}
             for f, row in sorted(per.items())
         },
     }
     out.write_text(json.dumps(doc, indent=2) + "\n")
+
+
+def slowest_turns(report: SimulationReport) -> dict[int, tuple[str, float]]:
+    """Per step with calls, the agent whose calls took longest, and their seconds.
+
+    The agents of a step reason side by side, but the world advances only once every
+    one of them has chosen its move: however many threads there are, a run's calls
+    take at least these seconds, summed (on the machine that measured them).
+    """
+    per_step: dict[int, dict[str, float]] = defaultdict(lambda: defaultdict(float))
+    for uav, agent in report.agents.items():
+        for c in agent.calls:
+            per_step[c.step][uav] += c.seconds
+    return {
+        step: max(agents.items(), key=lambda a: (a[1], a[0]))
+        for step, agents in sorted(per_step.items())
+    }
 
 
 _PARTNER = ("aborted(", "unpredictable(")

@@ -60,3 +60,25 @@ def test_without_runs_of_one_kind_its_ratio_is_none():
     earlier = [_run(7, True, cpu_s=10.0)]
     assert cpu_against(earlier, [_run(7, True, cpu_s=12.0)]) == (1.2, None)
     assert cpu_against(earlier, [_run(7, True, cpu_s=12.0, length=30)]) == (None, 1.2)
+
+
+def test_the_slowest_agent_of_each_step_bounds_the_calls_on_any_number_of_threads():
+    from types import SimpleNamespace
+
+    from uavdsl.runtime.reasoning import CallStats
+
+    def agent(*calls: tuple[int, float]) -> SimpleNamespace:
+        return SimpleNamespace(calls=[CallStats("unexpected", s, t, "sat") for s, t in calls])
+
+    # step 7: u1 2.0 + 0.5 against u2 1.0; step 8: u2 alone, 0.25; step 9: 0.5 each
+    report = SimpleNamespace(
+        agents={
+            "u1": agent((7, 2.0), (7, 0.5), (9, 0.5)),
+            "u2": agent((7, 1.0), (8, 0.25), (9, 0.5)),
+        }
+    )
+    assert bench_module("bench_agents").slowest_turns(report) == {
+        7: ("u1", 2.5),
+        8: ("u2", 0.25),
+        9: ("u2", 0.5),  # a tie goes to the later name, so the choice is stable
+    }
