@@ -47,7 +47,7 @@ from uavdsl.world import check_plan  # noqa: E402
 ROOT = Path(__file__).resolve().parent.parent
 RESULTS = ROOT / "bench" / "results" / "planner.json"
 
-# The paper's geometry (spec section 7): a lattice of step 3 = move range, so a
+# The paper's geometry (docs/agents.md): a lattice of step 3 = move range, so a
 # move goes to one of the 4 lattice neighbours; radio range 7, so two UAVs
 # link up to 2 lattice steps apart, and relays 2 steps apart form a chain.
 STEP = 3

@@ -10,8 +10,8 @@ points within that radius are converted and compared with two pyproj
 references: ``topocentric`` (pyproj's ENU conversion, the same definition:
 the difference is the implementation's error) and ``aeqd`` (the azimuthal
 equidistant projection on the ellipsoid: the difference is how far a grid
-distance from the origin is from the true distance). The spec's bound is
-0.1 m within 20 km. Deterministic: a fixed seed.
+distance from the origin is from the true distance). The bound we hold it to
+is 0.1 m within 20 km. Deterministic: a fixed seed.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Explore layouts of the paper's example and report which story behaviours each shows.
 
-The story of spec section 7 has five behaviours, in order (the bundled mission's
+The paper's story (docs/agents.md) has five behaviours, in order (the bundled mission's
 are tested in ``tests/runtime/test_relay_failure.py``; here they are checked in
 the same spirit, compactly, to compare layouts). ``u1`` is the UAV that the plan
 sends to the targets (the planner decides which of the two twins that is) and
@@ -19,7 +19,7 @@ sends to the targets (the planner decides which of the two twins that is) and
 5. ``meet``   -- later still the two are in contact again, unexpectedly for both,
                  and the mission succeeds with r5-r7 down.
 
-A layout is a dict of numbers (``SKETCH``: the spec's sketch; ``PAPER``: the
+A layout is a dict of numbers (``SKETCH``: the paper's sketch; ``PAPER``: the
 bundled mission); ``--set`` replaces some of them. The script writes the mission
 to a temporary file, plans it (aware), checks the plan behaviours (fast) and,
 when they hold, simulates it and checks the rest::
@@ -80,7 +80,7 @@ SKETCH: dict[str, object] = {
     "sensing": 3,
     "optimize": None,
 }
-"""The spec's sketch (section 7); ``optimize`` None keeps the default objectives."""
+"""The paper's sketch; ``optimize`` None keeps the default objectives."""
 
 PAPER: dict[str, object] = SKETCH | {
     "r4": (9, 9),
@@ -405,7 +405,7 @@ def _random_layout(rng: random.Random, optimize: str | None) -> dict[str, object
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     start = parser.add_mutually_exclusive_group()
-    start.add_argument("--sketch", action="store_true", help="start from the spec's sketch")
+    start.add_argument("--sketch", action="store_true", help="start from the paper's sketch")
     start.add_argument("--paper", action="store_true", help="start from the bundled layout")
     parser.add_argument("--set", action="append", default=[], help="name=x,y or name=n")
     parser.add_argument("--optimize", help="objectives line, e.g. staleness,length")

@@ -45,7 +45,7 @@ def test_actions_are_moves_and_stays_numbered_by_step() -> None:
     assert doc["steps"] == 2
 
 
-def test_metrics_follow_the_spec_definitions() -> None:
+def test_metrics_follow_their_definitions() -> None:
     metrics = sample_plan().metrics
     assert metrics.success
     assert metrics.staleness == 1  # (2 - 1) + (2 - 2)

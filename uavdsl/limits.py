@@ -67,7 +67,7 @@ Only locations a UAV can have reached by that step count (breadth-first
 distance from its start), so large maps with short horizons stay plannable.
 """
 
-# -- the unreliable network (spec section 8) -------------------------------------------
+# -- the unreliable network (docs/network.md) -------------------------------------------
 
 MAX_BANDWIDTH = 1_000_000
 """Largest ``network bandwidth`` (messages per link, per direction, per step)."""

@@ -5,7 +5,7 @@ only when there are no errors, so code downstream may assume everything here
 is consistent: names are unique and resolved, every place is a location,
 numbers are within :mod:`uavdsl.limits`.
 
-Locations are identified by their coordinates (spec section 2): two objects
+Locations are identified by their coordinates (docs/language.md): two objects
 declared at the same coordinates stand at the same location.
 """
 
@@ -44,7 +44,7 @@ def squared_distance(a: Point, b: Point) -> int:
 
 @dataclass(frozen=True)
 class Event:
-    """A resolved ground-truth event: its effect holds from ``step`` on (spec section 5).
+    """A resolved ground-truth event: its effect holds from ``step`` on (docs/agents.md).
 
     ``subjects`` are object names (radio nodes for fail/repair, UAVs for
     abort/lose/divert). ``place`` is the destination of ``divert``; ``pair``
@@ -59,7 +59,7 @@ class Event:
     span: Span | None = field(default=None, compare=False)
 
 
-# -- the unreliable network (spec section 8) -----------------------------------------
+# -- the unreliable network (docs/network.md) -----------------------------------------
 
 Discipline = Literal["mission", "fifo"]
 
@@ -138,7 +138,7 @@ def neighbour_map(
     links: frozenset[tuple[Point, Point]] = frozenset(),
     nofly: frozenset[tuple[Point, Point]] = frozenset(),
 ) -> dict[Point, tuple[Point, ...]]:
-    """Neighbours of every location (spec section 3, Motion).
+    """Neighbours of every location (docs/world-model.md).
 
     Distinct locations within the move range, plus ``link`` pairs, minus
     ``nofly`` pairs.
@@ -159,7 +159,7 @@ def neighbour_map(
 
 @dataclass(frozen=True)
 class GeoReference:
-    """Where the grid is on Earth and how fast it is flown (spec section 9).
+    """Where the grid is on Earth and how fast it is flown (docs/export.md).
 
     Grid point (0, 0) is at WGS84 ``latitude``, ``longitude`` (degrees); x grows
     east and y grows north, ``cell`` metres per grid unit. UAVs fly at
@@ -213,7 +213,7 @@ class Mission:
     geo: GeoReference | None = None
     """The grid's place on Earth (``origin`` and friends); None without ``origin``."""
     network: NetworkSettings = NetworkSettings()
-    """The simulated network's settings (spec section 8); the default is the ideal network."""
+    """The simulated network's settings (docs/network.md); the default is the ideal network."""
     lost_link: str = "return"
     """``return`` (to the base, the default) or ``hold``: what a UAV does when its radio
     is down or it finds no plan (``lost link hold|return``, docs/agents.md)."""
@@ -226,7 +226,7 @@ class Mission:
 
     @property
     def radio_nodes(self) -> tuple[str, ...]:
-        """The base, the relays and the UAVs (spec section 3, Radio)."""
+        """The base, the relays and the UAVs (docs/world-model.md)."""
         return (self.base, *self.relays, *self.uavs)
 
     @cached_property

@@ -79,7 +79,7 @@ class PlanFormatError(ValueError):
 
 @dataclass(frozen=True)
 class TargetMetrics:
-    """``taken(t)`` and ``received(t)`` of spec section 3; ``None`` when it never happens."""
+    """``taken(t)`` and ``received(t)`` of docs/world-model.md; ``None`` when it never happens."""
 
     taken: int | None
     received: int | None
@@ -93,7 +93,7 @@ class TargetMetrics:
 
 @dataclass(frozen=True)
 class Metrics:
-    """Mission metrics of spec section 3. ``length`` is ``None`` for a failed mission."""
+    """Mission metrics (docs/world-model.md). ``length`` is ``None`` for a failed mission."""
 
     targets: Mapping[str, TargetMetrics]
     length: int | None
@@ -161,7 +161,7 @@ class Plan:
     proven: tuple[str, ...] | None = None
     """The objectives proven optimal (a prefix of ``objectives``; ``None``: not said)."""
     reproducible: bool = True
-    """False when a wall-clock limit stopped the planner (spec section 11)."""
+    """False when a wall-clock limit stopped the planner (docs/asp.md)."""
     """Free-form information (solver statistics, time spent) carried into the document."""
 
     @property

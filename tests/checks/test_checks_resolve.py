@@ -1,4 +1,4 @@
-"""The semantic checks: a Mission built as the spec says, and errors located precisely."""
+"""The semantic checks: a Mission built as docs/language.md says, and errors located precisely."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from uavdsl.grammar.loader import load_text
 HEAD = "mission m\nradio range 7\nmove range 3\nbase hb at (0, 0)\ntarget t1 at (3, 0)\n"
 BASIC = HEAD + "uav u1 at hb\n"
 
-SPEC_EXAMPLE = """\
+PAPER_EXAMPLE = """\
 mission relay_failure
   "Two UAVs, three targets, relays failing at step 6"
 radio range 7
@@ -49,8 +49,8 @@ def only(text: str, code: str) -> Diagnostic:
     return found[0]
 
 
-def test_the_spec_example_becomes_a_mission_with_its_defaults() -> None:
-    m = run(SPEC_EXAMPLE).mission
+def test_the_paper_example_becomes_a_mission_with_its_defaults() -> None:
+    m = run(PAPER_EXAMPLE).mission
     assert m is not None
     assert (m.name, m.description) == (
         "relay_failure",
@@ -76,7 +76,7 @@ def test_plans_are_shared_only_with_a_share_plans_statement() -> None:
 
 
 def test_named_waypoints_and_lattice_points_merge_by_coordinates() -> None:
-    m = run(SPEC_EXAMPLE).mission
+    m = run(PAPER_EXAMPLE).mission
     assert m is not None
     # the lattice has 8 x 8 points; r1, r2, hb, w1 lie on it, t1 at (12, 21) too
     assert len(m.locations) == 64
@@ -90,7 +90,7 @@ def test_lattices_are_inclusive_and_off_lattice_objects_add_locations() -> None:
 
 
 def test_link_and_nofly_pairs_are_ordered_smaller_point_first() -> None:
-    m = run(SPEC_EXAMPLE).mission
+    m = run(PAPER_EXAMPLE).mission
     assert m is not None
     assert m.links == frozenset({((9, 9), (12, 12))})
     assert m.nofly == frozenset({((3, 0), (3, 3))})
@@ -98,7 +98,7 @@ def test_link_and_nofly_pairs_are_ordered_smaller_point_first() -> None:
 
 
 def test_events_are_sorted_by_step_with_ties_in_source_order() -> None:
-    m = run(SPEC_EXAMPLE).mission
+    m = run(PAPER_EXAMPLE).mission
     assert m is not None
     assert [(e.step, e.kind, e.subjects) for e in m.events] == [
         (2, "fail", ("hb",)),

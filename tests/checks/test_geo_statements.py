@@ -1,4 +1,4 @@
-"""The geo-reference statements (spec section 9) reach the Mission, and nothing else changes."""
+"""The geo-reference statements (docs/export.md) reach the Mission, and nothing else changes."""
 
 from __future__ import annotations
 
@@ -25,7 +25,7 @@ def test_a_mission_without_origin_has_no_geo_reference() -> None:
     assert checked(BASIC).mission.geo is None
 
 
-def test_origin_and_cell_give_a_geo_reference_with_the_spec_defaults() -> None:
+def test_origin_and_cell_give_a_geo_reference_with_the_documented_defaults() -> None:
     mission = checked(BASIC + "origin 47.397742, -8.545594\ncell 12.5 m\n").mission
     assert mission.geo == GeoReference(47.397742, -8.545594, 12.5, 50.0, 10.0)
 

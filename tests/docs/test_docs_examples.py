@@ -115,6 +115,21 @@ def test_the_docs_never_point_outside_the_repository() -> None:
             assert not OUTSIDE.search(line), f"{path.name}:{n}: {line}"
 
 
+SOURCES = (".py", ".lp", ".lark", ".js", ".html", ".css", ".mission", ".md", ".toml")
+"""Files whose comments and docstrings a reader of the repository reads."""
+
+
+def test_the_sources_never_point_outside_the_repository() -> None:
+    """Docstrings and comments cite the repository's own docs, as the docs do."""
+    this = Path(__file__).resolve()
+    for top in ("uavdsl", "missions", "bench", "tests"):
+        for path in sorted((ROOT / top).rglob("*")):
+            if path.suffix not in SOURCES or path.resolve() == this or not path.is_file():
+                continue
+            for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+                assert not OUTSIDE.search(line), f"{path.relative_to(ROOT)}:{n}: {line}"
+
+
 def test_the_cli_help_never_points_outside_the_repository() -> None:
     for command in _commands():
         result = CliRunner().invoke(app, [*command, "--help"], terminal_width=200)

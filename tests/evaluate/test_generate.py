@@ -101,7 +101,7 @@ def test_no_failures_means_no_events() -> None:
     assert "at step" not in text
 
 
-def test_unreliable_network_statements_follow_the_spec_syntax() -> None:
+def test_unreliable_network_statements_follow_the_language_syntax() -> None:
     text = generate_mission(FamilyParameters(network="unreliable", relays="dense"), 2, 0).text
     assert re.search(r"^network bandwidth [1-3]$", text, re.M)
     assert re.search(r"^network loss \d+% to \d+%$", text, re.M)

@@ -3,7 +3,7 @@
 Two references: pyproj's topocentric (ENU) conversion, the same definition as
 ours, which must agree to the millimetre; and pyproj's azimuthal equidistant
 projection (true distances and bearings from the origin on the ellipsoid),
-which must agree to 0.1 m within 20 km of the origin (spec section 9).
+which must agree to 0.1 m within 20 km of the origin (docs/export.md).
 """
 
 from __future__ import annotations

@@ -26,8 +26,8 @@ from uavdsl.grammar.syntax import KEYWORDS
 SETTINGS = settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 CORPUS = (
-    Path(__file__).parent / "golden" / "spec_section2.mission",
-    Path(__file__).parent / "golden" / "spec_section7.mission",
+    Path(__file__).parent / "golden" / "statements_annotated.mission",
+    Path(__file__).parent / "golden" / "paper_layout.mission",
     Path(__file__).parent / "golden" / "continuation_lines.mission",
     Path(__file__).parent / "golden" / "events_other.mission",
 )

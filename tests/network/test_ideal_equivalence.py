@@ -1,4 +1,4 @@
-"""Spec section 8's property: with loss 0% and unlimited bandwidth the unreliable network
+"""docs/network.md's property: with loss 0% and unlimited bandwidth the unreliable network
 gives exactly the ideal network's results, step by step, on every bundled mission."""
 
 from __future__ import annotations

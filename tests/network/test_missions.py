@@ -1,6 +1,6 @@
 """The bundled network missions: what the network does and how the agents deal with it.
 
-One mission per phenomenon of spec section 8, each against blind execution
+One mission per phenomenon of docs/network.md, each against blind execution
 (``--no-replan``) on the same seed.
 """
 

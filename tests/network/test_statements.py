@@ -1,4 +1,4 @@
-"""The network statements (spec section 8): defaults, resolution, and no effect on the planner."""
+"""The network statements (docs/network.md): defaults, resolution, and no effect on the planner."""
 
 from __future__ import annotations
 

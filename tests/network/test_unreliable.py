@@ -1,4 +1,4 @@
-"""The unreliable network (spec section 8): capacity, loss, multi-hop, flows, priority, seeds."""
+"""The unreliable network (docs/network.md): capacity, loss, multi-hop, flows, priority, seeds."""
 
 from __future__ import annotations
 

@@ -26,7 +26,7 @@ U2 = ((0, 0), (3, 3), (6, 6), (9, 9), (9, 12), (9, 15), (9, 15), (9, 12), (9, 9)
 
 
 def paper_mission() -> Mission:
-    """The layout of spec section 7 on the 3-unit lattice, with a link and a nofly pair."""
+    """The paper's layout on the 3-unit lattice, with a link and a nofly pair."""
     return tiny_mission(
         name="relay_failure",
         targets=PAPER_TARGETS,

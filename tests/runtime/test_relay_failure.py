@@ -1,8 +1,8 @@
-"""The paper's example (spec section 7), on the simulation report of missions/relay_failure.mission.
+"""The paper's example (docs/agents.md), on the simulation report of missions/relay_failure.mission.
 
 One simulation, shared by the tests (module-scoped fixture). Each of the five
-behaviours of the spec's story has its test, named after it and numbered in the
-story's order; ``test_the_story_happens_in_the_spec_s_order`` checks that their
+behaviours of the paper's story has its test, named after it and numbered in the
+story's order; ``test_the_story_happens_in_the_papers_order`` checks that their
 steps increase. The two UAVs are identical twins for the planner, which decides
 which of them flies to the targets; the tests call that one ``u1`` after the
 spec and find it in the plan, so that they test the story, not the naming.
@@ -186,7 +186,7 @@ def test_5_they_meet_unexpectedly_share_the_last_picture_and_succeed_past_the_fa
     assert report.metrics.length > report.predicted.length
 
 
-def test_the_story_happens_in_the_spec_s_order(story):
+def test_the_story_happens_in_the_papers_order(story):
     report, visits = story.report, story.visits
     u2_explains = report.agents[story.u2].explanations[0].step
     u1_explains = report.agents[story.u1].explanations[0].step

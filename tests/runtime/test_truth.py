@@ -1,4 +1,4 @@
-"""The ground truth: spec section 3's world with section 5's events applied at their steps."""
+"""The ground truth: the world of docs/world-model.md with its events applied at their steps."""
 
 from __future__ import annotations
 

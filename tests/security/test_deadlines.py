@@ -1,4 +1,4 @@
-"""Time limits (issue 14, item 5) and deterministic budgets (spec section 11), without timing.
+"""Time limits (issue 14, item 5) and deterministic budgets (docs/asp.md), without timing.
 
 Every test drives a :class:`~uavdsl.solve.budget.Deadline` with a fake clock,
 or a conflict budget, so that none depends on how fast or busy the machine is:

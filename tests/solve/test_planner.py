@@ -17,7 +17,7 @@ BUNDLED = Path(__file__).resolve().parents[2] / "missions"
 
 
 def _paper(**overrides):
-    """The layout of spec section 7 (relays north-east of the base, three targets beyond)."""
+    """The paper's layout (relays north-east of the base, three targets beyond)."""
     relays = {"r1": (0, 6), "r2": (6, 0), "r3": (6, 6), "r4": (3, 12), "r5": (9, 12)}
     relays |= {"r6": (12, 9), "r7": (6, 15)}
     args = dict(

@@ -1,4 +1,4 @@
-"""Each strategy's characteristic plan (spec section 4), on a mission crafted for it.
+"""Each strategy's characteristic plan (docs/world-model.md), on a mission crafted for it.
 
 The mission: a line of locations one move apart, the base at x = 0, a target
 at x = 4, radio range 2. Executed in the real world, the aware plan works, the

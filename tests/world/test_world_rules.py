@@ -1,4 +1,4 @@
-"""Spec section 3, one rule per test, evaluated in the real (aware) world."""
+"""The world of docs/world-model.md, one rule per test, evaluated in the real (aware) world."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Spec section 4: the three network models a planner may assume."""
+"""docs/world-model.md: the three network models a planner may assume."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ def walk(*xs: int) -> tuple[tuple[int, int], ...]:
     return tuple((x, 0) for x in xs)
 
 
-def test_the_strategy_names_are_those_of_the_spec():
+def test_the_strategy_names_are_the_documented_three():
     assert NETWORK_MODELS == ("aware", "optimistic", "unaware")
     m = line_mission(2, targets={"t1": 2})
     assert isinstance(network_model(m, "aware"), AwareNetwork)

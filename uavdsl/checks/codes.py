@@ -262,10 +262,10 @@ RULES: tuple[Rule, ...] = (
 )
 
 _GEO = ("origin 47.397742, 8.545594", "cell 25 m")
-"""A geo-reference that the geo examples below build on (spec section 9)."""
+"""A geo-reference that the geo examples below build on (docs/export.md)."""
 
 RULES += (
-    # -- geo-reference (spec section 9): E801-E805, W801-W803 --------------------------
+    # -- geo-reference (docs/export.md): E801-E805, W801-W803 --------------------------
     Rule(
         "E801",
         "bad-latitude",
@@ -359,7 +359,7 @@ RULES += (
     ),
 )
 
-# -- the unreliable network (spec section 8): E7xx errors, W2xx warnings ---------------
+# -- the unreliable network (docs/network.md): E7xx errors, W2xx warnings ---------------
 
 _NET = ("relay r1 at (0, 6)",)
 _SATURATE = ("network bandwidth 1", "traffic r1 -> hb rate 2", "traffic u1 -> hb rate 2")

@@ -1,4 +1,4 @@
-"""The geo-reference statements (spec section 9): checks, defaults and lint warnings.
+"""The geo-reference statements (docs/export.md): checks, defaults and lint warnings.
 
 ``origin LAT, LON``, ``cell N m``, ``altitude N m`` and ``step duration N s``
 place the grid on Earth. :func:`geo_reference` turns them into the mission's
@@ -42,9 +42,9 @@ __all__ = [
 ]
 
 DEFAULT_ALTITUDE = 50.0
-"""Metres above the base when the mission has no ``altitude`` (spec section 9)."""
+"""Metres above the base when the mission has no ``altitude`` (docs/export.md)."""
 DEFAULT_STEP_DURATION = 10.0
-"""Seconds per step when the mission has no ``step duration`` (spec section 9)."""
+"""Seconds per step when the mission has no ``step duration`` (docs/export.md)."""
 
 MAX_CELL = 100_000.0
 """Largest cell, in metres (E803): a grid unit of more than 100 km is not a flight plan."""

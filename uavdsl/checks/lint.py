@@ -137,7 +137,7 @@ def base_contact_locations(mission: Mission) -> frozenset[Point]:
 
 @dataclass(frozen=True)
 class DeliveryBounds:
-    """Optimistic lower bounds, per target, under the ideal network (spec section 3).
+    """Optimistic lower bounds, per target, under the ideal network (docs/world-model.md).
 
     ``taken[t]`` is the fewest steps for any UAV to stand at ``t``;
     ``received[t]`` a lower bound on the step at which the base can have its

@@ -1,4 +1,4 @@
-"""The checks of the network statements (spec section 8) -> :class:`~uavdsl.model.NetworkSettings`.
+"""The checks of the network statements (docs/network.md) -> :class:`~uavdsl.model.NetworkSettings`.
 
 Called by the resolver (:mod:`uavdsl.checks.resolve`) once names are declared.
 Errors use the resolver's codes where the problem is the same (E102 unknown
@@ -35,7 +35,7 @@ from uavdsl.model import Flow, Mission, NetworkSettings, squared_distance
 __all__ = ["DISCIPLINES", "check_network", "network_lint"]
 
 DISCIPLINES = ("mission", "fifo")
-"""The queue disciplines of ``network priority`` (spec section 8)."""
+"""The queue disciplines of ``network priority`` (docs/network.md)."""
 
 
 class _Reporter(Protocol):

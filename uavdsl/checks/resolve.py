@@ -1,6 +1,6 @@
 """Stage 2: the statements of a loaded mission -> a checked :class:`~uavdsl.model.Mission`.
 
-:func:`check` resolves names and places, applies the defaults of the spec
+:func:`check` resolves names and places, applies the language's defaults
 (sensing range = move range, horizon 50, objectives ``length, staleness``),
 builds the location set (named objects and lattice points merged by
 coordinates, lattices inclusive) and reports every semantic error with a

@@ -1,8 +1,8 @@
 """The unreliable network in the words of ``uavdsl simulate``'s text report.
 
 Two pieces of the narrative: one line per step on what the network did (when
-it did anything worth saying), and the run's counters at the end (spec
-section 8). Both only format the data of :mod:`uavdsl.runtime.radio.trace`.
+it did anything worth saying), and the run's counters at the end
+(docs/network.md). Both only format the data of :mod:`uavdsl.runtime.radio.trace`.
 """
 
 from __future__ import annotations

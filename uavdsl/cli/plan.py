@@ -374,7 +374,7 @@ def _metrics_lines(metrics: Metrics) -> list[str]:
 
 
 def _real(mission: Mission, plan: Plan) -> Metrics:
-    """The plan executed in the real world (spec section 4: execution is always ``aware``)."""
+    """The plan executed in the real world (docs/world-model.md: execution is always ``aware``)."""
     return evaluate(mission, plan.paths, "aware").metrics
 
 

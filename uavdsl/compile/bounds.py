@@ -4,7 +4,7 @@ The planner tries horizons upwards and stops at the first one with a plan, so
 every horizon below the optimum must be refuted. A horizon below a proven
 lower bound is refuted by one constraint instead of by search; the closer the
 bound, the fewer hard refutations are left. Every bound here is a relaxation
-of the real problem (spec section 3), so it can never exceed the optimal
+of the real problem (docs/world-model.md), so it can never exceed the optimal
 length -- ``tests/compile/test_bounds.py`` checks that against the exhaustive
 search. The per-target graph bounds are the front end's lint
 (:func:`uavdsl.checks.lint.delivery_bounds`), reused, not rewritten.

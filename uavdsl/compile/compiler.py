@@ -37,7 +37,7 @@ __all__ = [
 ]
 
 STRATEGIES = ("aware", "optimistic", "unaware")
-"""Strategy names of spec section 4, in the order ``--strategy all`` runs them."""
+"""Strategy names (docs/world-model.md), in the order ``--strategy all`` runs them."""
 
 _DOMAIN = {
     "aware": ("motion.lp", "network.lp", "pictures.lp", "aware.lp"),

@@ -1,4 +1,4 @@
-"""Stage 7b: plans placed on Earth and written for autopilots and GIS (spec section 9).
+"""Stage 7b: plans placed on Earth and written for autopilots and GIS (docs/export.md).
 
 :func:`~uavdsl.export.flight.plan_flights` turns a mission and its plan into
 timed flights on WGS84 (:mod:`~uavdsl.export.geodesy` does the coordinates);

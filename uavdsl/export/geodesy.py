@@ -1,7 +1,7 @@
 """Grid <-> WGS84: a local tangent plane (east, north, up) on the WGS84 ellipsoid.
 
 The grid of a mission is a flat plane: grid point (x, y) is ``x * cell``
-metres east and ``y * cell`` metres north of the origin (spec section 9). That
+metres east and ``y * cell`` metres north of the origin (docs/export.md). That
 plane is laid tangent to the WGS84 ellipsoid at the origin (the ENU frame of
 geodesy), and a point of it is put on the ellipsoid along the ellipsoid's
 normal through it (its geodetic latitude and longitude; the height, about

@@ -85,7 +85,7 @@ class Coord:
 
 
 Place = Name | Coord
-"""A place is the name of a declared object or a coordinate (spec section 1)."""
+"""A place is the name of a declared object or a coordinate (docs/language.md)."""
 
 OBJECT_KINDS = ("base", "relay", "target", "waypoint")
 RANGE_KINDS = ("radio", "move", "sensing")
@@ -196,7 +196,7 @@ class EventDecl:
     span: Span
 
 
-# -- geo-reference (spec section 9) -------------------------------------------------
+# -- geo-reference (docs/export.md) -------------------------------------------------
 
 
 @dataclass(frozen=True)
@@ -251,7 +251,7 @@ GEO_STATEMENTS = (OriginDecl, CellDecl, AltitudeDecl, StepDurationDecl)
 """The statements that place the grid on Earth; a mission without them means what it did."""
 
 
-# -- the unreliable network (spec section 8) -----------------------------------------
+# -- the unreliable network (docs/network.md) -----------------------------------------
 
 
 @dataclass(frozen=True)
@@ -317,7 +317,7 @@ class TrafficDecl:
 
 
 NETWORK_STATEMENTS = (BandwidthDecl, LossDecl, PriorityDecl, PictureSizeDecl, TrafficDecl)
-"""The statements that make ``simulate`` use the unreliable network (spec section 8)."""
+"""The statements that make ``simulate`` use the unreliable network (docs/network.md)."""
 
 
 @dataclass(frozen=True)

@@ -185,7 +185,7 @@ class AstBuilder:
         kind, a, b = children
         return (kind.value, (), (a, b))
 
-    # Geo-reference statements (spec section 9).
+    # Geo-reference statements (docs/export.md).
 
     def origin_decl(self, children: list) -> ast.OriginDecl:
         keyword, latitude, _, longitude = children
@@ -215,7 +215,7 @@ class AstBuilder:
             Span(self.path, s.line, s.column, fraction.end_line, fraction.end_column),
         )
 
-    # The unreliable network (spec section 8).
+    # The unreliable network (docs/network.md).
 
     def bandwidth_decl(self, children: list) -> ast.BandwidthDecl:
         keyword, _, value = children

@@ -51,7 +51,7 @@ __all__ = [
 ]
 
 NAME_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-"""The spelling of a name (spec section 1); keywords share it but are not names."""
+"""The spelling of a name (docs/language.md); keywords share it but are not names."""
 
 STATEMENT_KEYWORDS = (
     "mission",
@@ -248,4 +248,4 @@ def _keywords() -> frozenset[str]:
 
 
 KEYWORDS: frozenset[str] = _keywords()
-"""Every reserved word of the language (spec section 1: keywords are not names)."""
+"""Every reserved word of the language (docs/language.md: keywords are not names)."""

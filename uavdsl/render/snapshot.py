@@ -1,8 +1,8 @@
 """The state of the world at one step, as the map draws it: from a plan or from a trace.
 
 A :class:`Snapshot` is plain data. From a plan it is the world model's state
-(:func:`uavdsl.world.metrics.evaluate` in the real, ``aware`` network: spec
-section 4 says execution uses the real world whatever the plan's model) as
+(:func:`uavdsl.world.metrics.evaluate` in the real, ``aware`` network: plans
+are executed in the real world whatever their model, docs/world-model.md) as
 the plan expects it: the planner knows no events, so nothing is down. From a
 trace it is the simulator's ground truth at that step, failures included.
 """

@@ -1,4 +1,4 @@
-"""One agent per UAV: the observe-explain-replan loop of spec section 6.
+"""One agent per UAV: the observe-explain-replan loop (docs/agents.md).
 
 An agent is built from an :class:`AgentBriefing` only: the mission's static
 description (map, radio nodes, ranges -- no events), its UAV's name and the

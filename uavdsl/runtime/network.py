@@ -4,11 +4,11 @@ The ground truth (:mod:`uavdsl.runtime.truth`) takes the pictures and then asks
 a :class:`SimulatedNetwork` to move them between radio nodes for one step. Two
 layers satisfy the interface:
 
-- :class:`IdealNetwork` (the default): the ideal network of spec section 3,
+- :class:`IdealNetwork` (the default): the ideal network of docs/world-model.md,
   with the contact groups and picture sharing of :mod:`uavdsl.world` (every
   node gets every picture held in its contact group, at once);
 - :class:`~uavdsl.runtime.radio.unreliable.UnreliableNetwork`: the unreliable
-  network of spec section 8 (lossy, limited links, competing traffic), seeded
+  network of docs/network.md (lossy, limited links, competing traffic), seeded
   by ``seed``; see :mod:`uavdsl.runtime.radio` and ``docs/network.md``.
 
 :func:`network_for` chooses between them: any ``network``, ``picture`` or
@@ -72,7 +72,7 @@ class SimulatedNetwork(Protocol):
 
 
 class IdealNetwork:
-    """Spec section 3's network: contact through chains of links, everything shared at once."""
+    """The ideal network (docs/world-model.md): contact through chains of links, all shared."""
 
     def __init__(self, mission: Mission, seed: int = 0) -> None:
         self.mission = mission

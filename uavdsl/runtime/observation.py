@@ -1,4 +1,4 @@
-"""What one UAV observes at one step (spec section 6), as plain frozen data.
+"""What one UAV observes at one step (docs/agents.md), as plain frozen data.
 
 An :class:`Observation` holds values only (names, coordinates, booleans): no
 reference to the simulator's world, so an agent that receives it cannot reach

@@ -1,4 +1,4 @@
-"""An agent's four reasoning functions as calls on its history program (spec section 6).
+"""An agent's four reasoning functions as calls on its history program (docs/agents.md).
 
 :class:`Reasoner` grounds, once per agent, the planner's domain modules
 (``motion.lp``, ``network.lp``, ``pictures.lp``, ``aware.lp`` from

@@ -113,7 +113,7 @@ def _decision_dict(d: Decision) -> dict[str, Any]:
 class SimulationReport:
     """The outcome of one simulation: plain data, never an exception for a failed mission.
 
-    ``metrics`` are recomputed from the real world (spec section 3); ``predicted``
+    ``metrics`` are recomputed from the real world (docs/world-model.md); ``predicted``
     are the mission plan's. ``plan`` is every UAV's path in the mission plan.
     """
 

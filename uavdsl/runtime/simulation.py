@@ -1,8 +1,9 @@
 """The simulation loop: the ground truth, one agent per UAV, and the report.
 
-:func:`simulate` runs a mission plan in the real world of spec sections 3 and
-5. Each step it hands every UAV still under its controller's command its
-observation, collects the agents' actions, and advances the world; it stops
+:func:`simulate` runs a mission plan in the real world (docs/world-model.md)
+with its events (docs/agents.md). Each step it hands every UAV still under its
+controller's command its observation, collects the agents' actions, and
+advances the world; it stops
 when the base has every picture (the metrics cannot change after it) or at the
 horizon. A UAV that aborted, was lost or was diverted has left its controller:
 its agent no longer runs. A mission that fails is reported as failed.

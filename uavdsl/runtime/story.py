@@ -48,7 +48,7 @@ CALL_NAMES = {
     "goal_achieved": "goal check",
     "compute_plan": "replanning",
 }
-"""The reasoning functions (spec section 6) as the story names them."""
+"""The reasoning functions (docs/agents.md) as the story names them."""
 
 
 @dataclass(frozen=True)

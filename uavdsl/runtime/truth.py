@@ -1,4 +1,4 @@
-"""The simulator's ground truth: the real world of spec section 3 with the events of section 5.
+"""The simulator's ground truth: the real world (docs/world-model.md) with its events.
 
 :class:`GroundTruth` holds the only copy of the real state. Each step it
 
@@ -9,10 +9,10 @@
 2. applies the events of the new step (their effect holds from that step on);
 3. lets every UAV with a working camera take the pictures at its location;
 4. hands the radio traffic of the step to the :class:`SimulatedNetwork`
-   (the ideal network of spec section 3 by default);
+   (the ideal network of docs/world-model.md by default);
 5. records the metrics with :class:`uavdsl.world.metrics.MetricsRecorder`.
 
-Event semantics (the spec is silent on the details; ``docs/agents.md`` repeats them):
+Event semantics (``docs/agents.md``, "The world and its events", states them for users):
 ``fail``/``repair`` take radio nodes down/up; ``abort U`` at step N: U is where
 its move of step N-1 took it and stays from then on, radio up; ``lose U``: U
 stays, its radio goes down and it takes no more pictures (its wreck stays
@@ -93,7 +93,7 @@ def sensed_locations(mission: Mission, here: Point) -> tuple[Point, ...]:
 
 
 def observe(mission: Mission, state: WorldState, uav: str) -> Observation:
-    """What ``uav`` observes in ``state`` (spec section 6), as values only.
+    """What ``uav`` observes in ``state`` (docs/agents.md), as values only.
 
     A UAV whose radio is down is in contact with nobody, so it learns nothing
     about the base's pictures.

@@ -1,7 +1,7 @@
 """How long the planner may search: a deterministic budget, and one wall-clock deadline.
 
-Spec section 11 (reproducible reasoning): every solver call is bounded by a
-count, so that the answer never depends on the machine's speed or load.
+Reproducible reasoning (docs/asp.md, "Limits and the time limit"): every solver call
+is bounded by a count, so that the answer never depends on the machine's speed or load.
 :class:`Budget` is that count: clingo conflicts, shared by every solve call of
 one planning run (the probe, the proof, the neighbourhood search, the
 tie-break). :class:`Deadline` is the safety net: a wall-clock limit started

@@ -1,4 +1,4 @@
-"""The plain-Python world model of spec section 3: motion, radio contact, pictures, metrics.
+"""The plain-Python world model (docs/world-model.md): motion, radio contact, pictures, metrics.
 
 Written independently of the ASP encodings so that the two can be compared:
 :func:`evaluate` executes paths under a network model and measures them,

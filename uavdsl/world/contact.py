@@ -1,8 +1,8 @@
 """Radio contact: who is linked and who is in contact, under each network model.
 
-Spec section 3 (Radio): radio nodes are the base, the relays and the UAVs; two
+The radio (docs/world-model.md): radio nodes are the base, the relays and the UAVs; two
 *up* nodes are *linked* when their squared distance is at most the squared
-radio range, and *in contact* when a chain of links joins them. Spec section 4
+radio range, and *in contact* when a chain of links joins them. docs/world-model.md
 names three models of the network that a planner may assume:
 
 - ``aware``: the real radio, range and relays included (:class:`AwareNetwork`);
@@ -40,7 +40,7 @@ __all__ = [
 
 NetworkName = Literal["aware", "optimistic", "unaware"]
 NETWORK_MODELS: tuple[str, ...] = ("aware", "optimistic", "unaware")
-"""The strategy names of spec section 4, in documentation order."""
+"""The strategy names (docs/world-model.md), in documentation order."""
 
 ContactGroups = tuple[frozenset[str], ...]
 
@@ -161,7 +161,7 @@ class NetworkModel(ABC):
 
 
 class AwareNetwork(NetworkModel):
-    """The real radio (spec section 3): links within the radio range, contact through chains.
+    """The real radio (docs/world-model.md): links within the radio range, contact through chains.
 
     The base and the relays never move, so their links are computed once per set
     of up fixed nodes; a step then only adds the UAVs, each joined to the fixed
@@ -256,7 +256,7 @@ class OptimisticNetwork(NetworkModel):
 class UnawareNetwork(NetworkModel):
     """The "fly back home" plan: only a UAV at the base's location is in contact with the base.
 
-    Contact is still an equivalence (spec section 3), so two UAVs that both stand
+    Contact is still an equivalence (docs/world-model.md), so two UAVs that both stand
     at the base share through it; UAVs anywhere else, even together, share
     nothing, and relays take no part.
     """
@@ -284,7 +284,7 @@ _MODELS: dict[str, type[NetworkModel]] = {
 
 
 def network_model(mission: Mission, name: str) -> NetworkModel:
-    """The network model called ``name`` (a strategy of spec section 4) for ``mission``."""
+    """The network model called ``name`` (a strategy of docs/world-model.md) for ``mission``."""
     try:
         return _MODELS[name](mission)
     except KeyError:

@@ -1,6 +1,6 @@
-"""Executing paths in a network model: the per-step world state and the metrics of spec section 3.
+"""Executing paths in a network model: the world state at each step, and the mission's metrics.
 
-:func:`evaluate` is the plain-Python reading of spec section 3 that the ASP
+:func:`evaluate` is the plain-Python reading of docs/world-model.md that the ASP
 encodings are tested against. At each step ``s`` it
 
 1. places every UAV at ``path[s]`` (a path that ended leaves its UAV where it was),
@@ -75,7 +75,7 @@ class MetricsRecorder:
 
     ``taken(t)`` is the first step at which any UAV holds a picture of ``t``,
     ``received(t)`` the first at which the base does, the length the first step
-    at which the base has pictures of all targets (spec section 3, Metrics).
+    at which the base has pictures of all targets (docs/world-model.md).
     """
 
     def __init__(self, mission: Mission) -> None:
@@ -136,7 +136,7 @@ def evaluate(
     up: frozenset[str] | None = None,
     stop_at_goal: bool = True,
 ) -> Evaluation:
-    """Execute ``paths`` under a network model and measure the mission (spec section 3).
+    """Execute ``paths`` under a network model and measure the mission (docs/world-model.md).
 
     ``paths[u][s]`` is where UAV ``u`` is at step ``s``; a UAV without a path stays
     at its start and a path that ends leaves its UAV there. Paths are taken as

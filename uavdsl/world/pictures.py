@@ -1,8 +1,8 @@
-"""Pictures (spec section 3): taking them at targets and sharing them within contact groups.
+"""Pictures (docs/world-model.md): taking them at targets and sharing them within contact groups.
 
 These two functions are the one place where pictures move. The ideal network of
 the planner shares everything within a contact group at once (:func:`share`);
-the simulator's unreliable network (spec section 6) replaces :func:`share` and
+the simulator's unreliable network (docs/agents.md) replaces :func:`share` and
 keeps :func:`take_pictures`.
 """
 
@@ -41,7 +41,7 @@ def take_pictures(
 
     ``sites`` is :func:`target_sites` of the mission (computed once by the caller);
     ``cameras`` are the UAVs able to take pictures (``None``: every UAV in
-    ``uav_locations``); a lost UAV (spec section 5) takes none. Nodes never lose
+    ``uav_locations``); a lost UAV (docs/agents.md) takes none. Nodes never lose
     pictures.
     """
     taking = uav_locations if cameras is None else cameras

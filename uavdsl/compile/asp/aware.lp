@@ -1,4 +1,4 @@
-% aware.lp -- strategy "aware" (spec section 4): the real network model.
+% aware.lp -- strategy "aware" (docs/world-model.md): the real network model.
 % Pictures are shared within contact groups as computed by network.lp: each
 % unit (a UAV, an intact relay component, an up node of a broken component) is
 % a pool, and pools share when their units are in contact.

@@ -1,4 +1,4 @@
-% motion.lp -- where the UAVs are (spec section 3, Motion).
+% motion.lp -- where the UAVs are (docs/world-model.md).
 %
 % Fluent  h(at(U,L),S): UAV U stands at location L at step S.
 % Action  o(move(U,L),S): UAV U flies to location L during step S; it is at L at S+1.

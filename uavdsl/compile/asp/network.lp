@@ -1,4 +1,4 @@
-% network.lp -- radio links and contact (spec section 3, Radio).
+% network.lp -- radio links and contact (docs/world-model.md).
 %
 % Fluents  h(down(N),S): radio node N is down at S (inertial).
 %          h(in_contact(U,N),S): UAV U and radio node N are connected by a
@@ -38,7 +38,7 @@ h(down(N),0) :- obs(down(N),true,0), node(N).
 
 % Breaking a radio: down from the next step on.
 h(down(N),t) :- o(break(N),t-1), node(N).
-% Repairing a radio (exogenous, the spec's "repair" event): up from the next step on.
+% Repairing a radio (exogenous, the language's "repair" event): up from the next step on.
 -h(down(N),t) :- o(repair(N),t-1), node(N).
 % Inertia of down.
 h(down(N),t) :- h(down(N),t-1), not -h(down(N),t).

@@ -1,4 +1,4 @@
-% optimistic.lp -- strategy "optimistic" (spec section 4): the paper's
+% optimistic.lp -- strategy "optimistic" (docs/world-model.md): the paper's
 % "network constantly available" plan. Every radio node is always in contact
 % with every other, so all nodes form one pool; no network module is loaded.
 

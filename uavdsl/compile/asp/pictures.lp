@@ -1,5 +1,5 @@
 % pictures.lp -- taking, sharing and delivering pictures; the metrics
-% (spec section 3, Pictures and Metrics).
+% (docs/world-model.md).
 %
 % Fluent  h(has(N,T),S): radio node N holds a picture of target T at S.
 % Instance facts used: base/1, relay/1, uav/1, target/1, target_at/2.

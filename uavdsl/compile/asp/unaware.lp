@@ -1,4 +1,4 @@
-% unaware.lp -- strategy "unaware" (spec section 4): the planner ignores the
+% unaware.lp -- strategy "unaware" (docs/world-model.md): the planner ignores the
 % network ("fly back home"). The base gets a picture only from a UAV that holds
 % it and stands at the base's location; UAVs never share with each other and
 % relays play no part. No network module is loaded.

@@ -1,5 +1,5 @@
 % agent.lp -- one UAV's view of the world: the paper's history, reality check,
-% diagnosis and replanning (spec section 6), on top of the planner's domain
+% diagnosis and replanning (docs/agents.md), on top of the planner's domain
 % modules motion.lp, network.lp, pictures.lp and aware.lp (uavdsl/compile/asp).
 %
 % Instance facts: the compiler's (uavdsl.compile.compile_mission, strategy

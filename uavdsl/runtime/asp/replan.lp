@@ -1,4 +1,4 @@
-% replan.lp -- compute_plan (spec section 6): the agent's own moves from now
+% replan.lp -- compute_plan (docs/agents.md): the agent's own moves from now
 % on, planned from the state it believes the world is in now, on top of the
 % planner's domain modules motion.lp, network.lp, pictures.lp and aware.lp.
 % The reality check of the current plan runs on it too (checking, below).

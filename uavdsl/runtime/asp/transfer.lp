@@ -1,4 +1,4 @@
-% transfer.lp -- transfers that did not complete (spec section 8), for the agents.
+% transfer.lp -- transfers that did not complete (docs/network.md), for the agents.
 %
 % On the unreliable network a picture crosses a link as several messages,
 % each of which may be lost or wait for capacity, so a node in contact with a

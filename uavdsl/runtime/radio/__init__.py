@@ -1,4 +1,4 @@
-"""The unreliable network of spec section 8, in the shape of ns-3: one object, one job.
+"""The unreliable network (docs/network.md), in the shape of ns-3: one object, one job.
 
 - :mod:`~uavdsl.runtime.radio.channel` -- the links of one step: who hears whom,
   each link's length, loss probability and capacity per direction;

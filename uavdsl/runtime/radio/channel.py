@@ -1,10 +1,10 @@
 """The radio channel of one step: the links, their lengths, loss and capacity.
 
-Links are those of spec section 3 (two up radio nodes within the radio range).
-A message over a link of length ``d`` is lost with probability
-``(A + (B - A) * d / R) / 100`` for ``network loss A% to B%`` and radio range
-``R``. Each link carries at most ``bandwidth`` messages in each direction per
-step (``None``: unlimited).
+Links are those of the world model (docs/world-model.md): two up radio nodes
+within the radio range. A message over a link of length ``d`` is lost with
+probability ``(A + (B - A) * d / R) / 100`` for ``network loss A% to B%`` and
+radio range ``R``. Each link carries at most ``bandwidth`` messages in each
+direction per step (``None``: unlimited).
 """
 
 from __future__ import annotations

@@ -8,7 +8,7 @@ A node's queue holds two kinds of entries for each of its links:
 - background batches: queued messages of a flow whose next hop is that link.
 
 A :class:`Discipline` gives the order in which one link serves its entries.
-:class:`MissionPriority` is spec section 8's mission-aware layer;
+:class:`MissionPriority` is the mission-aware layer of docs/network.md;
 :class:`Fifo` serves in arrival order. A new discipline is one class with a
 ``key`` method.
 """

@@ -3,7 +3,7 @@
 Kept apart from the model, as ns-3 keeps its trace sources apart from its
 devices: :class:`~uavdsl.runtime.radio.unreliable.UnreliableNetwork` fills a
 :class:`NetworkStep` per step, the simulation stores them with its step
-records, and :func:`summarize` adds them up for the report (spec section 8:
+records, and :func:`summarize` adds them up for the report (docs/network.md:
 messages offered, sent, lost and delivered, by kind, and the largest queue).
 """
 
@@ -93,7 +93,7 @@ class NetworkStep:
 
 @dataclass(frozen=True)
 class NetworkSummary:
-    """The counters of one run (spec section 8) and the settings they were measured under."""
+    """The counters of one run (docs/network.md) and the settings they were measured under."""
 
     settings: Mapping[str, Any]
     pictures: KindCounters

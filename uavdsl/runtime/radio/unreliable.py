@@ -1,4 +1,4 @@
-"""The unreliable network (spec section 8): lossy, limited links and competing traffic.
+"""The unreliable network (docs/network.md): lossy, limited links and competing traffic.
 
 :class:`UnreliableNetwork` moves messages over the links of each step:
 
@@ -67,7 +67,7 @@ def settings_dict(mission: Mission) -> dict[str, Any]:
 
 
 class UnreliableNetwork:
-    """Spec section 8's network; the same mission, seed and steps give the same results."""
+    """The unreliable network (docs/network.md): the same mission, seed and steps, same results."""
 
     def __init__(self, mission: Mission, seed: int = 0) -> None:
         self.mission = mission
