@@ -31,6 +31,11 @@ def test_fail_and_repair_are_both_explained(runs):
     assert {"break(r2)", "repair(r2)"} in explained
     assert smart.agents["u1"].replans >= 1
     assert smart.success
+    # r2 is back at step 5, u1 sees it at once and flies on over it: the picture
+    # arrives at step 7, as the mission plan promised, not after a detour.
+    [repaired] = [e for e in smart.agents["u1"].explanations if "repair(r2)" in e.hypotheses]
+    assert repaired.step == 5
+    assert smart.metrics.length == smart.predicted.length == 7
 
 
 def test_abort_is_explained_and_the_other_uav_takes_over(runs):
