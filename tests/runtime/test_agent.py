@@ -129,6 +129,35 @@ def test_goal_achieved_only_when_the_base_has_every_picture():
         world.advance({"u1": path[min(s + 1, 6)]})
 
 
+def test_an_agent_that_sees_every_picture_at_the_base_is_done_without_reasoning():
+    """The goal observed needs no explanation: r2 fails at the step t1 reaches the base."""
+    m = tiny_mission(
+        targets={"t1": (6, 0)},
+        relays={"r1": (3, 0), "r2": (1, 0)},
+        uavs={"u1": "hb"},
+        locations=[(x, 0) for x in range(7)],
+        radio_range=3,
+        move_range=1,
+        horizon=12,
+        events=[Event(6, "fail", ("r2",))],
+    )
+    path = tuple((x, 0) for x in range(7))
+    world = GroundTruth(m)
+    agent = Agent(brief(m, _plan(m, {"u1": path}, 6), "u1"))
+    for _ in range(6):
+        world.advance({"u1": agent.decide(world.observe("u1")).move_to})
+    seen = world.observe("u1")
+    assert seen.base_pictures == frozenset({"t1"})
+    assert (("in_contact", "u1", "r2"), False) in seen.fluents(
+        m.radio_nodes, m.uavs, m.targets, m.base
+    )
+    d = agent.decide(seen)
+    assert d.done and d.move_to == (6, 0)
+    assert d.explanation is None and not d.unexpected
+    assert [c.function for c in agent.report().calls if c.step == 6] == []
+    assert agent.report().done_at == 6
+
+
 def _watch(mission, steps):
     plan_paths = {"u1": ((0, 0),), "u2": tuple((x, 0) for x in range(5))}
     world = GroundTruth(mission)
@@ -166,10 +195,12 @@ def _fly_the_line(events, steps):
 
 
 def test_a_reality_check_that_the_last_model_answers_needs_no_solver_call():
-    agent, _ = _fly_the_line((), 7)
+    agent, decisions = _fly_the_line((), 7)
     checks = [c for c in agent.reasoner.calls if c.function == "unexpected"]
-    # The first check solves; every later step went as the model predicted.
-    assert len(checks) == 1 and agent.reasoner.witnessed == 6
+    # The first check solves; steps 1-5 went as the model predicted; at step 6 the
+    # UAV sees t1 at the base and is done without a check.
+    assert len(checks) == 1 and agent.reasoner.witnessed == 5
+    assert decisions[6].done and not [c for c in agent.reasoner.calls if c.step == 6]
 
 
 def test_an_observation_the_last_model_did_not_predict_is_checked_by_the_solver():

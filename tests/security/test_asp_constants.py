@@ -28,8 +28,10 @@ base hb at (0, 0)
 relay imax at (0, 6)
 target imin at (3, 0)
 uav istop at hb
-at step 1: fail imax
+at step 0: fail imax
 """
+"""A relay that is down from the start: the agent explains it at once, before it
+delivers (at the step it sees the base with every picture it explains nothing)."""
 
 
 @pytest.mark.parametrize("name", sorted(RESERVED_CONSTANTS))

@@ -10,15 +10,18 @@ an agent cannot read the ground truth by construction.
 The loop, one call of :meth:`Agent.decide` per step ``n``::
 
     H := H + observe(n)                   # with plan sharing, + the plans heard
+    if observe(n) shows every picture at the base: stay, done
     if not consistent(H):                 # the paper's unexpected(H)
         H := explain(H)                   # the minimal exogenous actions
     if goal_achieved(H): stay, done
     if H was unexpected: P := compute_plan(G, H, P)
     A := next_action(P); H := record(H, A)
 
-The consistency check comes before ``goal_achieved`` (the paper checks the
-goal first): with an inconsistent history every conclusion holds, so the goal
-would look achieved.
+The goal seen needs no reasoning: every model of the history, explained or
+not, has the pictures observed at the base, and nothing planned then is flown.
+Otherwise the consistency check comes before ``goal_achieved`` (the paper
+checks the goal first): with an inconsistent history every conclusion holds,
+so the goal would look achieved.
 
 A UAV whose own radio is down, or which finds no plan, follows the mission's
 lost-link behaviour (``lost link return|hold``, default ``return``): it flies a
@@ -342,6 +345,11 @@ class Agent:
         heard = tuple((t.uav, t.step) for t in observation.told)
         if not observation.radio:
             return self._radio_down(observation)
+        if self._sees_the_goal(observation):
+            # The goal is observed, not inferred: no explanation of the step can change it
+            # (every model of the explained history has the observed pictures), and
+            # none would be flown. The paper's loop checks the goal first too.
+            return self._finish(n, here, [], heard=heard)
         unexpected: tuple[str, ...] = ()
         explanation: Explanation | None = None
         notes: list[str] = []
@@ -391,19 +399,7 @@ class Agent:
                         )
                     )
         if r.goal_achieved(n):
-            self._done_at = n
-            r.record(n, None)
-            note = "; ".join([*notes, "goal achieved as far as it knows: stays"])
-            self._notes.append((n, note))
-            return Decision(
-                step=n,
-                move_to=here,
-                done=True,
-                unexpected=unexpected,
-                explanation=_texts(explanation),
-                note=note,
-                heard=heard,
-            )
+            return self._finish(n, here, notes, unexpected, explanation, heard)
         replanned = False
         new_path: tuple[Point, ...] | None = None
         if (holds is False and not yielded) or (resumed and holds):
@@ -439,6 +435,35 @@ class Agent:
             plan=new_path,
             note=note,
             lost_link=self.mission.lost_link if self._lost else None,
+            heard=heard,
+        )
+
+    def _sees_the_goal(self, observation: Observation) -> bool:
+        """Whether the UAV, in contact with the base, sees that it has every picture."""
+        seen = observation.base_pictures
+        return seen is not None and seen.issuperset(self.mission.targets)
+
+    def _finish(
+        self,
+        n: int,
+        here: Point,
+        notes: list[str],
+        unexpected: tuple[str, ...] = (),
+        explanation: Explanation | None = None,
+        heard: tuple[tuple[str, int], ...] = (),
+    ) -> Decision:
+        """The goal is achieved as far as the agent knows: it stays, and is done."""
+        self._done_at = n
+        self.reasoner.record(n, None)
+        note = "; ".join([*notes, "goal achieved as far as it knows: stays"])
+        self._notes.append((n, note))
+        return Decision(
+            step=n,
+            move_to=here,
+            done=True,
+            unexpected=unexpected,
+            explanation=_texts(explanation),
+            note=note,
             heard=heard,
         )
 
