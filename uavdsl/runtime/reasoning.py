@@ -85,7 +85,7 @@ Measured on the bundled missions (``python bench/bench_agents.py --budgets``): n
 needs more than 736 conflicts (relay_failure_geo's compute_plan), so a call that meets
 this budget is one the bundled missions never make. On the bench's family of generated
 missions (49 to 144 locations, 3 and 4 UAVs) only runs at 144 locations without shared
-plans meet it, 8 calls in 60 runs: four plans that are long tours, three diagnoses of
+plans meet it, 7 calls in 60 runs: four plans that are long tours, two diagnoses of
 long histories in which several UAVs are explained as unpredictable, and one guided
 ``locate`` on such a history. A call stopped by it ends the same way on every machine
 and under any load: its best answer so far is used, as after a wall-clock timeout, and
