@@ -3,10 +3,10 @@
 :func:`simulate` runs a mission plan in the real world (docs/world-model.md)
 with its events (docs/agents.md). Each step it hands every UAV still under its
 controller's command its observation, collects the agents' actions, and
-advances the world; it stops
-when the base has every picture (the metrics cannot change after it) or at the
-horizon. A UAV that aborted, was lost or was diverted has left its controller:
-its agent no longer runs. A mission that fails is reported as failed.
+advances the world; it stops when the base has every picture (the metrics
+cannot change after it) or at the horizon. A UAV that aborted, was lost or was
+diverted has left its controller: its agent no longer runs. A mission that
+fails is reported as failed.
 
 The agents of one step reason at the same time, on up to ``jobs`` threads: each
 has its own history and its own solver, and clingo releases Python's lock while
